@@ -1,0 +1,4 @@
+//! legforce: lower-extremity muscle forces for emergency braking and bracing.
+//!
+//! The Delp (1990) leg as OpenSim's gait2392 implements it, scaled to a subject,
+//! with min/max muscle recruitment. SI units inside; OpenSim coordinate signs.
