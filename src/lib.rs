@@ -2,3 +2,7 @@
 //!
 //! The Delp (1990) leg as OpenSim's gait2392 implements it, scaled to a subject,
 //! with min/max muscle recruitment. SI units inside; OpenSim coordinate signs.
+
+pub mod geometry;
+pub mod model;
+pub mod util;

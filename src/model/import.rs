@@ -1,0 +1,352 @@
+//! `legforce import-osim`: an OpenSim model plus the study's muscle map
+//! become the project's model directory (model.urdf, muscles.json, NOTICE).
+
+use super::function::Function;
+use super::osim::{OsimError, OsimJoint, OsimModel, OsimPointKind};
+use super::sidecar::*;
+use super::{Group, Side};
+use nalgebra::{Isometry3, Rotation3, Translation3, UnitQuaternion, Vector3};
+use serde::Deserialize;
+use std::path::Path;
+use thiserror::Error;
+
+#[derive(Debug, Error)]
+pub enum ImportError {
+    #[error(transparent)]
+    Osim(#[from] OsimError),
+    #[error("map {field}: {reason}")]
+    Map { field: String, reason: String },
+    #[error("{element}: {reason}")]
+    Unsupported { element: String, reason: String },
+    #[error("{path}: {reason}")]
+    Io { path: String, reason: String },
+}
+
+fn unsupported(element: impl Into<String>, reason: impl Into<String>) -> ImportError {
+    ImportError::Unsupported { element: element.into(), reason: reason.into() }
+}
+
+/// The map file (`musculoskeletal/map.json`): which OpenSim elements form the study's muscles.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MuscleMap {
+    pub about: String,
+    pub sides: SideSuffixes,
+    pub root_body: String,
+    pub leg_bodies: Vec<String>,
+    pub leg_coordinates: Vec<String>,
+    pub fixed_joints: Vec<String>,
+    pub excluded_elements: Vec<String>,
+    pub muscles: Vec<MapMuscle>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SideSuffixes {
+    pub right: String,
+    pub left: String,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MapMuscle {
+    pub name: String,
+    #[serde(rename = "strength_N")]
+    pub strength_n: f64,
+    pub pcsa_cm2: f64,
+    pub pennation_deg: f64,
+    pub group: Option<Group>,
+    pub elements: Vec<MapElement>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MapElement {
+    pub osim: String,
+    /// Delp's original strength of this element, N: the split of a multi-element muscle.
+    #[serde(rename = "delp_strength_N", default)]
+    pub delp_strength_n: Option<f64>,
+}
+
+/// The imported model, ready to write.
+pub struct Imported {
+    pub urdf: String,
+    pub sidecar: Sidecar,
+    pub notice: String,
+}
+
+pub const CC_BY_CREDIT: &str = "Musculoskeletal model derived from the OpenSim gait2392 model (opensim-models, Models/Gait2392_Simbody), \
+licensed under the Creative Commons Attribution 3.0 license (CC BY 3.0, http://creativecommons.org/licenses/by/3.0/). \
+Original creation: Delp S.L., Loan J.P., Hoy M.G., Zajac F.E., Topp E.L., Rosen J.M. (1990), An interactive graphics-based model \
+of the lower extremity to study orthopaedic surgical procedures, IEEE Trans. Biomed. Eng. 37:757-767; OpenSim gait2392 model \
+authors Thelen D.G., Seth A., Anderson F.C., Delp S.L. Changes: converted to URDF plus a JSON sidecar by legforce import-osim; \
+muscle strengths replaced by Delp (1990) values (dissertation Table A1); 35 muscles per leg kept.";
+
+pub fn import_files(osim_path: &Path, map_path: &Path) -> Result<Imported, ImportError> {
+    let io = |p: &Path| {
+        let p = p.to_path_buf();
+        move |e: std::io::Error| ImportError::Io { path: p.display().to_string(), reason: e.to_string() }
+    };
+    let osim_text = std::fs::read(osim_path).map_err(io(osim_path))?;
+    let map_text = std::fs::read(map_path).map_err(io(map_path))?;
+    let osim = OsimModel::parse(&String::from_utf8_lossy(&osim_text))?;
+    let map: MuscleMap = serde_json::from_slice(&map_text).map_err(|e| ImportError::Map { field: "(file)".into(), reason: e.to_string() })?;
+    let source = Source {
+        osim_model: osim_path.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default(),
+        osim_sha256: crate::util::sha256_hex(&osim_text),
+        map_sha256: crate::util::sha256_hex(&map_text),
+        generator: format!("legforce {} import-osim", env!("CARGO_PKG_VERSION")),
+    };
+    import(&osim, &map, source)
+}
+
+pub fn import(osim: &OsimModel, map: &MuscleMap, source: Source) -> Result<Imported, ImportError> {
+    let mut robot = urdf_rs::Robot { name: "delp1990_gait2392_legs".into(), version: None, links: vec![], joints: vec![], materials: vec![] };
+    let root = osim.body(&map.root_body).ok_or_else(|| ImportError::Map { field: "root_body".into(), reason: format!("no body {}", map.root_body) })?;
+    robot.links.push(link(&root.name, root.mass_kg, &root.com_m, &root.inertia));
+    let mut coupled = Vec::new();
+    for side in Side::BOTH {
+        let sfx = suffix(map, side);
+        for body in &map.leg_bodies {
+            let name = format!("{body}{sfx}");
+            let joint = osim.joint_to(&name).ok_or_else(|| ImportError::Map { field: "leg_bodies".into(), reason: format!("no joint leads to body {name}") })?;
+            let fixed = map.fixed_joints.iter().any(|f| format!("{f}{sfx}") == joint.name);
+            convert_joint(osim, joint, fixed, &mut robot, &mut coupled)?;
+        }
+    }
+    let mut muscles = Vec::new();
+    for side in Side::BOTH {
+        for m in &map.muscles {
+            muscles.push(convert_muscle(osim, map, m, side)?);
+        }
+    }
+    let baseline = measure_baseline(osim, map)?;
+    let sidecar = Sidecar {
+        format: FORMAT.into(),
+        credit: CC_BY_CREDIT.into(),
+        source,
+        units: "SI: metres, radians, newtons, kilograms; frames and coordinate signs as OpenSim gait2392".into(),
+        body_mass_kg: osim.total_mass_kg(),
+        baseline,
+        coupled_translations: coupled,
+        muscles,
+    };
+    let body = urdf_rs::write_to_string(&robot).map_err(|e| unsupported("urdf", e.to_string()))?;
+    let urdf = format!("<!-- {} -->\n{}\n", CC_BY_CREDIT.replace("--", "-"), body.trim_end());
+    let notice = format!(
+        "legforce musculoskeletal model: musculoskeletal/delp1990\n\n{CC_BY_CREDIT}\n\nCredits of the source model ({}):\n{}\n",
+        sidecar.source.osim_model, osim.credits
+    );
+    Ok(Imported { urdf, sidecar, notice })
+}
+
+impl Imported {
+    pub fn write(&self, dir: &Path) -> Result<(), ImportError> {
+        let io = |e: std::io::Error| ImportError::Io { path: dir.display().to_string(), reason: e.to_string() };
+        std::fs::create_dir_all(dir).map_err(io)?;
+        let json = serde_json::to_string_pretty(&self.sidecar).map_err(|e| unsupported("sidecar", e.to_string()))? + "\n";
+        // Write to temporary names first so a failure never leaves a half-written model.
+        for (name, text) in [("model.urdf", &self.urdf), ("muscles.json", &json), ("NOTICE", &self.notice)] {
+            let tmp = dir.join(format!(".{name}.tmp"));
+            std::fs::write(&tmp, text).map_err(io)?;
+            std::fs::rename(&tmp, dir.join(name)).map_err(io)?;
+        }
+        Ok(())
+    }
+}
+
+fn suffix(map: &MuscleMap, side: Side) -> &str {
+    match side {
+        Side::Right => &map.sides.right,
+        Side::Left => &map.sides.left,
+    }
+}
+
+fn link(name: &str, mass: f64, com: &Vector3<f64>, i: &nalgebra::Matrix3<f64>) -> urdf_rs::Link {
+    urdf_rs::Link {
+        name: name.into(),
+        inertial: urdf_rs::Inertial {
+            origin: urdf_rs::Pose { xyz: urdf_rs::Vec3([com.x, com.y, com.z]), rpy: urdf_rs::Vec3([0.0; 3]) },
+            mass: urdf_rs::Mass { value: mass },
+            inertia: urdf_rs::Inertia { ixx: i[(0, 0)], ixy: i[(0, 1)], ixz: i[(0, 2)], iyy: i[(1, 1)], iyz: i[(1, 2)], izz: i[(2, 2)] },
+        },
+        visual: vec![],
+        collision: vec![],
+    }
+}
+
+/// OpenSim orientation (body-fixed X-Y-Z) as a rotation.
+pub fn xyz_body_fixed(o: &Vector3<f64>) -> Rotation3<f64> {
+    Rotation3::from_axis_angle(&Vector3::x_axis(), o.x)
+        * Rotation3::from_axis_angle(&Vector3::y_axis(), o.y)
+        * Rotation3::from_axis_angle(&Vector3::z_axis(), o.z)
+}
+
+fn pose(iso: &Isometry3<f64>) -> urdf_rs::Pose {
+    let t = iso.translation.vector;
+    let (r, p, y) = iso.rotation.euler_angles();
+    urdf_rs::Pose { xyz: urdf_rs::Vec3([t.x, t.y, t.z]), rpy: urdf_rs::Vec3([r, p, y]) }
+}
+
+fn is_zero_constant(f: &Function) -> bool {
+    f.is_constant() && f.value(0.0) == 0.0
+}
+
+/// One OpenSim CustomJoint becomes a chain of URDF joints: one revolute per
+/// rotation (body-fixed order, through massless links), the translation in
+/// the first joint's origin (its coordinate dependence in the sidecar).
+fn convert_joint(
+    osim: &OsimModel,
+    j: &OsimJoint,
+    fixed: bool,
+    robot: &mut urdf_rs::Robot,
+    coupled: &mut Vec<CoupledSpec>,
+) -> Result<(), ImportError> {
+    let el = format!("joint {}", j.name);
+    if j.child.translation_m != Vector3::zeros() || j.child.orientation_xyz_rad != Vector3::zeros() {
+        return Err(unsupported(&el, "a child offset frame other than the body frame cannot be expressed in URDF"));
+    }
+    let child = osim.body(&j.child.body).ok_or_else(|| unsupported(&el, format!("child body {} missing", j.child.body)))?;
+    // Translation: constant part and at most one coordinate-dependent set (the knee).
+    let canonical = [Vector3::x(), Vector3::y(), Vector3::z()];
+    let mut t0 = Vector3::zeros();
+    let mut moving_coord: Option<String> = None;
+    for (k, ta) in j.translations.iter().enumerate() {
+        t0 += ta.axis * ta.function.value(default_of(j, ta.coordinate.as_deref()));
+        if !ta.function.is_constant() {
+            if (ta.axis - canonical[k]).norm() > 0.0 {
+                return Err(unsupported(&el, "coordinate-dependent translations must be along the frame's x, y, z"));
+            }
+            match &moving_coord {
+                Some(c) if Some(c) != ta.coordinate.as_ref() => return Err(unsupported(&el, "translations depend on more than one coordinate")),
+                _ => moving_coord = ta.coordinate.clone(),
+            }
+        }
+    }
+    let offset = Isometry3::from_parts(Translation3::from(j.parent.translation_m), UnitQuaternion::from_rotation_matrix(&xyz_body_fixed(&j.parent.orientation_xyz_rad)));
+    let mut origin = offset * Translation3::from(t0);
+    let rotations: Vec<_> = j.rotations.iter().filter(|r| !is_zero_constant(&r.function)).collect();
+    let first_joint_name;
+    if fixed || rotations.is_empty() {
+        for r in &rotations {
+            let q = r.function.value(default_of(j, r.coordinate.as_deref()));
+            origin *= UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(r.axis), q);
+        }
+        if moving_coord.is_some() {
+            return Err(unsupported(&el, "a fixed joint cannot have coordinate-dependent translations"));
+        }
+        first_joint_name = j.name.clone();
+        robot.joints.push(urdf_joint(&j.name, urdf_rs::JointType::Fixed, pose(&origin), &j.parent.body, &child.name, None));
+    } else {
+        let mut parent = j.parent.body.clone();
+        first_joint_name = rotations[0].coordinate.clone().unwrap_or_default();
+        for (k, r) in rotations.iter().enumerate() {
+            let coord_name = r.coordinate.as_ref().ok_or_else(|| unsupported(&el, "a constant non-zero rotation is not supported"))?;
+            match &r.function {
+                Function::Linear { slope, intercept } if *slope == 1.0 && *intercept == 0.0 => {}
+                _ => return Err(unsupported(&el, format!("rotation about {coord_name} must be the identity function of the coordinate"))),
+            }
+            let coord = j.coordinates.iter().find(|c| &c.name == coord_name).ok_or_else(|| unsupported(&el, format!("coordinate {coord_name} not in joint")))?;
+            let last = k + 1 == rotations.len();
+            let child_link = if last { child.name.clone() } else { format!("{}_frame{}", j.name, k + 1) };
+            if !last {
+                robot.links.push(link(&child_link, 0.0, &Vector3::zeros(), &nalgebra::Matrix3::zeros()));
+            }
+            let origin_k = pose(&if k == 0 { origin } else { Isometry3::identity() });
+            let limit = urdf_rs::JointLimit { lower: coord.range_rad.0, upper: coord.range_rad.1, ..Default::default() };
+            let mut uj = urdf_joint(coord_name, urdf_rs::JointType::Revolute, origin_k, &parent, &child_link, Some(limit));
+            uj.axis = urdf_rs::Axis { xyz: urdf_rs::Vec3([r.axis.x, r.axis.y, r.axis.z]) };
+            robot.joints.push(uj);
+            parent = child_link;
+        }
+    }
+    robot.links.push(link(&child.name, child.mass_kg, &child.com_m, &child.inertia));
+    if let Some(c) = moving_coord {
+        let f = |k: usize| j.translations[k].function.clone();
+        coupled.push(CoupledSpec { joint: first_joint_name, coordinate: c, functions: [f(0), f(1), f(2)] });
+    }
+    Ok(())
+}
+
+fn urdf_joint(name: &str, joint_type: urdf_rs::JointType, origin: urdf_rs::Pose, parent: &str, child: &str, limit: Option<urdf_rs::JointLimit>) -> urdf_rs::Joint {
+    urdf_rs::Joint {
+        name: name.into(),
+        joint_type,
+        origin,
+        parent: urdf_rs::LinkName { link: parent.into() },
+        child: urdf_rs::LinkName { link: child.into() },
+        axis: urdf_rs::Axis::default(),
+        limit: limit.unwrap_or_default(),
+        calibration: None,
+        dynamics: None,
+        mimic: None,
+        safety_controller: None,
+    }
+}
+
+fn default_of(j: &OsimJoint, coord: Option<&str>) -> f64 {
+    coord.and_then(|c| j.coordinates.iter().find(|x| x.name == c)).map(|c| c.default_rad).unwrap_or(0.0)
+}
+
+fn convert_muscle(osim: &OsimModel, map: &MuscleMap, m: &MapMuscle, side: Side) -> Result<MuscleSpec, ImportError> {
+    let field = format!("muscles.{}", m.name);
+    if !(m.strength_n > 0.0 && m.strength_n.is_finite()) {
+        return Err(ImportError::Map { field: format!("{field}.strength_N"), reason: "must be a positive number".into() });
+    }
+    if m.elements.is_empty() {
+        return Err(ImportError::Map { field: format!("{field}.elements"), reason: "no OpenSim element".into() });
+    }
+    let delp_total: f64 = m.elements.iter().map(|e| e.delp_strength_n.unwrap_or(0.0)).sum();
+    if m.elements.len() > 1 && m.elements.iter().any(|e| e.delp_strength_n.is_none_or(|s| s <= 0.0)) {
+        return Err(ImportError::Map { field: format!("{field}.elements"), reason: "a muscle of several elements needs delp_strength_N > 0 on each".into() });
+    }
+    let sfx = suffix(map, side);
+    let mut elements = Vec::new();
+    for e in &m.elements {
+        if map.excluded_elements.contains(&e.osim) {
+            return Err(ImportError::Map { field: format!("{field}.elements"), reason: format!("{} is listed as excluded", e.osim) });
+        }
+        let name = format!("{}{sfx}", e.osim);
+        let om = osim.muscle(&name).ok_or_else(|| ImportError::Map { field: format!("{field}.elements"), reason: format!("no OpenSim muscle {name}") })?;
+        let share = if m.elements.len() == 1 { 1.0 } else { e.delp_strength_n.unwrap() / delp_total };
+        let path = om
+            .path
+            .iter()
+            .map(|p| {
+                let arr = |v: &Vector3<f64>| [v.x, v.y, v.z];
+                match &p.kind {
+                    OsimPointKind::Fixed { location_m } => PointSpec { name: p.name.clone(), body: p.body.clone(), location: Some(arr(location_m)), condition: None, moving: None },
+                    OsimPointKind::Conditional { location_m, coordinate, range_rad } => PointSpec {
+                        name: p.name.clone(),
+                        body: p.body.clone(),
+                        location: Some(arr(location_m)),
+                        condition: Some(ConditionSpec { coordinate: coordinate.clone(), range: [range_rad.0, range_rad.1] }),
+                        moving: None,
+                    },
+                    OsimPointKind::Moving { x, y, z } => {
+                        let ax = |a: &(String, Function)| MovingAxisSpec { coordinate: a.0.clone(), function: a.1.clone() };
+                        PointSpec { name: p.name.clone(), body: p.body.clone(), location: None, condition: None, moving: Some([ax(x), ax(y), ax(z)]) }
+                    }
+                }
+            })
+            .collect();
+        elements.push(ElementSpec { osim: name, share, path });
+    }
+    Ok(MuscleSpec { name: m.name.clone(), side, group: m.group, strength_n: m.strength_n, pcsa_cm2: m.pcsa_cm2, pennation_deg: m.pennation_deg, elements })
+}
+
+/// Baseline segment lengths as the .osim defines them (right leg, default pose).
+fn measure_baseline(osim: &OsimModel, map: &MuscleMap) -> Result<BaselineLengths, ImportError> {
+    let (r, l) = (&map.sides.right, &map.sides.left);
+    let hip = |s: &str| osim.joint_to(&format!("femur{s}")).map(|j| j.parent.translation_m);
+    let (hr, hl) = (hip(r), hip(l));
+    let knee = osim.joint_to(&format!("tibia{r}"));
+    let ankle = osim.joint_to(&format!("talus{r}"));
+    match (hr, hl, knee, ankle) {
+        (Some(hr), Some(hl), Some(knee), Some(ankle)) => {
+            let t: Vector3<f64> = knee.translations.iter().map(|ta| ta.axis * ta.function.value(0.0)).sum();
+            Ok(BaselineLengths { hip_to_hip_m: (hr - hl).norm(), femur_m: (knee.parent.translation_m + t).norm(), leg_m: ankle.parent.translation_m.norm() })
+        }
+        _ => Err(unsupported("model", "hip, knee and ankle joints are needed to measure the segments")),
+    }
+}

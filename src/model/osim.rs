@@ -1,0 +1,368 @@
+//! Reading an OpenSim 4 `.osim` document: the only file that knows OpenSim's XML.
+//!
+//! It extracts what the leg model needs (bodies, CustomJoints with their
+//! SpatialTransform, muscle geometry paths) into plain structs, and refuses
+//! anything it cannot represent exactly (other joint types, wrap objects,
+//! unknown function types) with an error that names the element.
+
+use super::function::{Function, SimmSpline};
+use nalgebra::{Matrix3, Vector3};
+use roxmltree::{Document, Node};
+use thiserror::Error;
+
+#[derive(Debug, Error)]
+pub enum OsimError {
+    #[error("cannot read {path}: {source}")]
+    Io { path: String, source: std::io::Error },
+    #[error("not an OpenSim XML document: {0}")]
+    Xml(String),
+    #[error("{element}: {reason}")]
+    Invalid { element: String, reason: String },
+}
+
+fn invalid(element: impl Into<String>, reason: impl Into<String>) -> OsimError {
+    OsimError::Invalid { element: element.into(), reason: reason.into() }
+}
+
+#[derive(Clone, Debug)]
+pub struct OsimBody {
+    pub name: String,
+    pub mass_kg: f64,
+    /// Centre of mass in the body frame, m.
+    pub com_m: Vector3<f64>,
+    /// Inertia about the centre of mass, body axes, kg m^2.
+    pub inertia: Matrix3<f64>,
+}
+
+#[derive(Clone, Debug)]
+pub struct OsimCoordinate {
+    pub name: String,
+    pub range_rad: (f64, f64),
+    pub default_rad: f64,
+}
+
+/// One of the six TransformAxis of a SpatialTransform.
+#[derive(Clone, Debug)]
+pub struct TransformAxis {
+    /// Unit axis. Rotation axes are successive body-fixed axes; translation axes are in the parent offset frame.
+    pub axis: Vector3<f64>,
+    /// The coordinate the function takes (None for a constant).
+    pub coordinate: Option<String>,
+    pub function: Function,
+}
+
+#[derive(Clone, Debug)]
+pub struct OffsetFrame {
+    pub body: String,
+    pub translation_m: Vector3<f64>,
+    /// OpenSim body-fixed X-Y-Z rotation sequence, rad.
+    pub orientation_xyz_rad: Vector3<f64>,
+}
+
+#[derive(Clone, Debug)]
+pub struct OsimJoint {
+    pub name: String,
+    pub parent: OffsetFrame,
+    pub child: OffsetFrame,
+    pub coordinates: Vec<OsimCoordinate>,
+    pub rotations: [TransformAxis; 3],
+    pub translations: [TransformAxis; 3],
+}
+
+#[derive(Clone, Debug)]
+pub enum OsimPointKind {
+    Fixed { location_m: Vector3<f64> },
+    Conditional { location_m: Vector3<f64>, coordinate: String, range_rad: (f64, f64) },
+    Moving { x: (String, Function), y: (String, Function), z: (String, Function) },
+}
+
+#[derive(Clone, Debug)]
+pub struct OsimPathPoint {
+    pub name: String,
+    pub body: String,
+    pub kind: OsimPointKind,
+}
+
+#[derive(Clone, Debug)]
+pub struct OsimMuscle {
+    pub name: String,
+    pub max_isometric_force_n: f64,
+    pub path: Vec<OsimPathPoint>,
+}
+
+#[derive(Clone, Debug)]
+pub struct OsimModel {
+    pub name: String,
+    pub credits: String,
+    pub gravity: Vector3<f64>,
+    pub bodies: Vec<OsimBody>,
+    pub joints: Vec<OsimJoint>,
+    pub muscles: Vec<OsimMuscle>,
+}
+
+impl OsimModel {
+    pub fn from_file(path: &std::path::Path) -> Result<Self, OsimError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| OsimError::Io { path: path.display().to_string(), source })?;
+        Self::parse(&text)
+    }
+
+    pub fn parse(text: &str) -> Result<Self, OsimError> {
+        let doc = Document::parse(text).map_err(|e| OsimError::Xml(e.to_string()))?;
+        let model = doc
+            .descendants()
+            .find(|n| n.has_tag_name("Model"))
+            .ok_or_else(|| OsimError::Xml("no <Model> element".into()))?;
+        let name = model.attribute("name").unwrap_or("").to_string();
+        let credits = child_text(model, "credits").unwrap_or_default();
+        let gravity = match child(model, "gravity") {
+            Some(g) => vec3(g, "Model/gravity")?,
+            None => Vector3::new(0.0, -9.80665, 0.0),
+        };
+        let bodies = set_objects(model, "BodySet")
+            .filter(|n| n.has_tag_name("Body"))
+            .map(parse_body)
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut joints = Vec::new();
+        for j in set_objects(model, "JointSet") {
+            match j.tag_name().name() {
+                "CustomJoint" => joints.push(parse_custom_joint(j)?),
+                other => {
+                    return Err(invalid(
+                        format!("joint {}", j.attribute("name").unwrap_or("?")),
+                        format!("{other} is not supported (only CustomJoint)"),
+                    ))
+                }
+            }
+        }
+        let mut muscles = Vec::new();
+        for f in set_objects(model, "ForceSet") {
+            if let Some(path) = child(f, "GeometryPath") {
+                muscles.push(parse_muscle(f, path)?);
+            }
+        }
+        Ok(OsimModel { name, credits, gravity, bodies, joints, muscles })
+    }
+
+    pub fn body(&self, name: &str) -> Option<&OsimBody> {
+        self.bodies.iter().find(|b| b.name == name)
+    }
+
+    pub fn muscle(&self, name: &str) -> Option<&OsimMuscle> {
+        self.muscles.iter().find(|m| m.name == name)
+    }
+
+    /// The joint whose child frame is fixed in body `child`.
+    pub fn joint_to(&self, child: &str) -> Option<&OsimJoint> {
+        self.joints.iter().find(|j| j.child.body == child)
+    }
+
+    pub fn total_mass_kg(&self) -> f64 {
+        self.bodies.iter().map(|b| b.mass_kg).sum()
+    }
+}
+
+fn child<'a, 'i>(n: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
+    n.children().find(|c| c.has_tag_name(tag))
+}
+
+fn child_text(n: Node, tag: &str) -> Option<String> {
+    child(n, tag).map(|c| c.text().unwrap_or("").trim().to_string())
+}
+
+fn set_objects<'a, 'i>(model: Node<'a, 'i>, set: &str) -> impl Iterator<Item = Node<'a, 'i>> {
+    child(model, set)
+        .and_then(|s| child(s, "objects"))
+        .into_iter()
+        .flat_map(|o| o.children().filter(|c| c.is_element()))
+}
+
+fn numbers(n: Node, what: &str) -> Result<Vec<f64>, OsimError> {
+    let text = n.text().unwrap_or("");
+    text.split_whitespace()
+        .map(|t| t.parse::<f64>().map_err(|_| invalid(what, format!("'{t}' is not a number"))))
+        .collect()
+}
+
+fn required<'a, 'i>(n: Node<'a, 'i>, tag: &str, owner: &str) -> Result<Node<'a, 'i>, OsimError> {
+    child(n, tag).ok_or_else(|| invalid(owner, format!("missing <{tag}>")))
+}
+
+fn scalar(n: Node, tag: &str, owner: &str) -> Result<f64, OsimError> {
+    let v = numbers(required(n, tag, owner)?, &format!("{owner}/{tag}"))?;
+    match v.as_slice() {
+        [x] if x.is_finite() => Ok(*x),
+        _ => Err(invalid(format!("{owner}/{tag}"), "expected one finite number")),
+    }
+}
+
+fn vec3(n: Node, what: &str) -> Result<Vector3<f64>, OsimError> {
+    let v = numbers(n, what)?;
+    match v.as_slice() {
+        [x, y, z] if v.iter().all(|a| a.is_finite()) => Ok(Vector3::new(*x, *y, *z)),
+        _ => Err(invalid(what, format!("expected three finite numbers, got {:?}", v))),
+    }
+}
+
+/// `/bodyset/femur_r` -> `femur_r`; `ground` stays.
+fn body_of_socket(path: &str) -> String {
+    path.rsplit('/').next().unwrap_or(path).to_string()
+}
+
+fn parse_body(b: Node) -> Result<OsimBody, OsimError> {
+    let name = b.attribute("name").unwrap_or("").to_string();
+    let owner = format!("body {name}");
+    let mass_kg = scalar(b, "mass", &owner)?;
+    let com_m = vec3(required(b, "mass_center", &owner)?, &format!("{owner}/mass_center"))?;
+    let i = numbers(required(b, "inertia", &owner)?, &format!("{owner}/inertia"))?;
+    if i.len() != 6 {
+        return Err(invalid(format!("{owner}/inertia"), "expected [Ixx Iyy Izz Ixy Ixz Iyz]"));
+    }
+    let inertia = Matrix3::new(i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2]);
+    Ok(OsimBody { name, mass_kg, com_m, inertia })
+}
+
+fn parse_function(holder: Node, owner: &str) -> Result<Function, OsimError> {
+    let f = holder
+        .children()
+        .find(|c| c.is_element() && !matches!(c.tag_name().name(), "coordinates" | "axis"))
+        .ok_or_else(|| invalid(owner, "missing function"))?;
+    match f.tag_name().name() {
+        "Constant" => Ok(Function::Constant { value: scalar(f, "value", owner)? }),
+        "LinearFunction" => {
+            let c = numbers(required(f, "coefficients", owner)?, owner)?;
+            match c.as_slice() {
+                [slope, intercept] => Ok(Function::Linear { slope: *slope, intercept: *intercept }),
+                _ => Err(invalid(owner, "LinearFunction needs two coefficients")),
+            }
+        }
+        "SimmSpline" => {
+            let x = numbers(required(f, "x", owner)?, owner)?;
+            let y = numbers(required(f, "y", owner)?, owner)?;
+            SimmSpline::new(x, y).map(Function::SimmSpline).map_err(|e| invalid(owner, e))
+        }
+        "MultiplierFunction" => {
+            let factor = scalar(f, "scale", owner)?;
+            let inner = required(f, "function", owner)?;
+            Ok(parse_function(inner, owner)?.scaled(factor))
+        }
+        other => Err(invalid(owner, format!("function type {other} is not supported"))),
+    }
+}
+
+fn parse_offset_frame(joint: Node, socket: &str, owner: &str) -> Result<OffsetFrame, OsimError> {
+    let frame_name = child_text(joint, socket).ok_or_else(|| invalid(owner, format!("missing <{socket}>")))?;
+    let frames = child(joint, "frames");
+    let frame = frames.and_then(|fs| {
+        fs.children().find(|f| f.has_tag_name("PhysicalOffsetFrame") && f.attribute("name") == Some(frame_name.as_str()))
+    });
+    match frame {
+        Some(f) => {
+            let what = format!("{owner}/{frame_name}");
+            Ok(OffsetFrame {
+                body: body_of_socket(&child_text(f, "socket_parent").unwrap_or_default()),
+                translation_m: vec3(required(f, "translation", &what)?, &what)?,
+                orientation_xyz_rad: vec3(required(f, "orientation", &what)?, &what)?,
+            })
+        }
+        // A socket straight to a body: the body frame itself.
+        None => Ok(OffsetFrame {
+            body: body_of_socket(&frame_name),
+            translation_m: Vector3::zeros(),
+            orientation_xyz_rad: Vector3::zeros(),
+        }),
+    }
+}
+
+fn parse_custom_joint(j: Node) -> Result<OsimJoint, OsimError> {
+    let name = j.attribute("name").unwrap_or("").to_string();
+    let owner = format!("joint {name}");
+    let parent = parse_offset_frame(j, "socket_parent_frame", &owner)?;
+    let child_frame = parse_offset_frame(j, "socket_child_frame", &owner)?;
+    let mut coordinates = Vec::new();
+    if let Some(cs) = child(j, "coordinates") {
+        for c in cs.children().filter(|c| c.has_tag_name("Coordinate")) {
+            let cname = c.attribute("name").unwrap_or("").to_string();
+            let what = format!("coordinate {cname}");
+            let r = numbers(required(c, "range", &what)?, &what)?;
+            if r.len() != 2 || r[0] > r[1] {
+                return Err(invalid(what, "range must be two numbers, min <= max"));
+            }
+            let default_rad = child(c, "default_value").map(|d| numbers(d, &what)).transpose()?.and_then(|v| v.first().copied()).unwrap_or(0.0);
+            coordinates.push(OsimCoordinate { name: cname, range_rad: (r[0], r[1]), default_rad });
+        }
+    }
+    let st = required(j, "SpatialTransform", &owner)?;
+    let mut axes = Vec::new();
+    for (i, tname) in ["rotation1", "rotation2", "rotation3", "translation1", "translation2", "translation3"].iter().enumerate() {
+        let ta = st
+            .children()
+            .find(|c| c.has_tag_name("TransformAxis") && c.attribute("name") == Some(tname))
+            .ok_or_else(|| invalid(&owner, format!("missing TransformAxis {tname}")))?;
+        let what = format!("{owner}/{tname}");
+        let axis = vec3(required(ta, "axis", &what)?, &what)?;
+        let norm = axis.norm();
+        let function = parse_function(ta, &what)?;
+        if norm == 0.0 && !(function.is_constant() && function.value(0.0) == 0.0) {
+            return Err(invalid(what, "zero axis"));
+        }
+        let coords: Vec<String> = child_text(ta, "coordinates").unwrap_or_default().split_whitespace().map(String::from).collect();
+        if coords.len() > 1 {
+            return Err(invalid(&what, "functions of several coordinates are not supported"));
+        }
+        let coordinate = coords.into_iter().next();
+        if coordinate.is_none() && !function.is_constant() {
+            return Err(invalid(&what, "a non-constant function needs a coordinate"));
+        }
+        let _ = i;
+        axes.push(TransformAxis { axis: if norm > 0.0 { axis / norm } else { axis }, coordinate, function });
+    }
+    let mut it = axes.into_iter();
+    let mut next = || it.next().unwrap();
+    let rotations = [next(), next(), next()];
+    let translations = [next(), next(), next()];
+    Ok(OsimJoint { name, parent, child: child_frame, coordinates, rotations, translations })
+}
+
+fn parse_muscle(m: Node, path: Node) -> Result<OsimMuscle, OsimError> {
+    let name = m.attribute("name").unwrap_or("").to_string();
+    let owner = format!("muscle {name}");
+    if let Some(w) = child(path, "PathWrapSet").and_then(|s| child(s, "objects")) {
+        if w.children().any(|c| c.is_element()) {
+            return Err(invalid(&owner, "wrap objects are not supported"));
+        }
+    }
+    let max_isometric_force_n = child(m, "max_isometric_force").map(|_| scalar(m, "max_isometric_force", &owner)).transpose()?.unwrap_or(0.0);
+    let points = required(path, "PathPointSet", &owner).and_then(|s| required(s, "objects", &owner))?;
+    let mut out = Vec::new();
+    for p in points.children().filter(|c| c.is_element()) {
+        let pname = p.attribute("name").unwrap_or("").to_string();
+        let what = format!("{owner}/{pname}");
+        let body = body_of_socket(&child_text(p, "socket_parent_frame").ok_or_else(|| invalid(&what, "missing socket_parent_frame"))?);
+        let kind = match p.tag_name().name() {
+            "PathPoint" => OsimPointKind::Fixed { location_m: vec3(required(p, "location", &what)?, &what)? },
+            "ConditionalPathPoint" => {
+                let r = numbers(required(p, "range", &what)?, &what)?;
+                if r.len() != 2 {
+                    return Err(invalid(&what, "range must have two numbers"));
+                }
+                OsimPointKind::Conditional {
+                    location_m: vec3(required(p, "location", &what)?, &what)?,
+                    coordinate: body_of_socket(&child_text(p, "socket_coordinate").unwrap_or_default()),
+                    range_rad: (r[0], r[1]),
+                }
+            }
+            "MovingPathPoint" => {
+                let axis = |a: &str| -> Result<(String, Function), OsimError> {
+                    let coord = body_of_socket(&child_text(p, &format!("socket_{a}_coordinate")).unwrap_or_default());
+                    let holder = required(p, &format!("{a}_location"), &what)?;
+                    Ok((coord, parse_function(holder, &format!("{what}/{a}_location"))?))
+                };
+                OsimPointKind::Moving { x: axis("x")?, y: axis("y")?, z: axis("z")? }
+            }
+            other => return Err(invalid(&what, format!("{other} is not supported"))),
+        };
+        out.push(OsimPathPoint { name: pname, body, kind });
+    }
+    Ok(OsimMuscle { name, max_isometric_force_n, path: out })
+}

@@ -1,0 +1,102 @@
+//! `muscles.json`: what URDF cannot carry — the knee's coupled translation,
+//! muscle paths with conditional and moving points, Table A1 parameters.
+//! All lengths in metres, angles in radians, forces in newtons.
+
+use super::function::Function;
+use serde::{Deserialize, Serialize};
+
+pub const FORMAT: &str = "legforce-musculoskeletal/1";
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sidecar {
+    pub format: String,
+    pub credit: String,
+    pub source: Source,
+    pub units: String,
+    /// Total body mass the segment masses stand for (the .osim's, torso included), kg.
+    pub body_mass_kg: f64,
+    pub baseline: BaselineLengths,
+    /// Joint-centre translations that move with a coordinate, in the joint's parent offset frame.
+    pub coupled_translations: Vec<CoupledSpec>,
+    pub muscles: Vec<MuscleSpec>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Source {
+    pub osim_model: String,
+    pub osim_sha256: String,
+    pub map_sha256: String,
+    pub generator: String,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BaselineLengths {
+    pub hip_to_hip_m: f64,
+    pub femur_m: f64,
+    pub leg_m: f64,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CoupledSpec {
+    /// URDF joint whose origin translation follows the functions.
+    pub joint: String,
+    /// OpenSim coordinate name, e.g. `knee_angle_r`.
+    pub coordinate: String,
+    /// x, y, z translation functions of the coordinate, m.
+    pub functions: [Function; 3],
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MuscleSpec {
+    pub name: String,
+    pub side: super::Side,
+    pub group: Option<super::Group>,
+    pub strength_n: f64,
+    pub pcsa_cm2: f64,
+    pub pennation_deg: f64,
+    pub elements: Vec<ElementSpec>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ElementSpec {
+    pub osim: String,
+    /// Fraction of the muscle's strength, elements sum to 1.
+    pub share: f64,
+    pub path: Vec<PointSpec>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointSpec {
+    pub name: String,
+    pub body: String,
+    /// Location in the body frame (fixed and conditional points), m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub location: Option<[f64; 3]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub condition: Option<ConditionSpec>,
+    /// Location functions (moving points).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub moving: Option<[MovingAxisSpec; 3]>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConditionSpec {
+    pub coordinate: String,
+    /// Active while min <= q <= max, rad.
+    pub range: [f64; 2],
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MovingAxisSpec {
+    pub coordinate: String,
+    pub function: Function,
+}
