@@ -3,6 +3,8 @@
 //! The Delp (1990) leg as OpenSim's gait2392 implements it, scaled to a subject,
 //! with min/max muscle recruitment. SI units inside; OpenSim coordinate signs.
 
+pub mod cli;
 pub mod geometry;
+pub mod input;
 pub mod model;
 pub mod util;

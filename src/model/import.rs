@@ -95,7 +95,7 @@ pub fn import_files(osim_path: &Path, map_path: &Path) -> Result<Imported, Impor
         osim_model: osim_path.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default(),
         osim_sha256: crate::util::sha256_hex(&osim_text),
         map_sha256: crate::util::sha256_hex(&map_text),
-        generator: format!("legforce {} import-osim", env!("CARGO_PKG_VERSION")),
+        generator: "legforce import-osim".into(),
     };
     import(&osim, &map, source)
 }

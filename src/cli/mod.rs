@@ -1,0 +1,25 @@
+//! The command-line subcommands as library functions: each takes its input
+//! and returns the JSON text to print, so `main.rs` only parses arguments.
+
+pub mod import_osim;
+pub mod moment_arms;
+
+use crate::model::Model;
+use std::path::Path;
+
+/// The model a command works on: a directory written by `import-osim`, or the embedded default.
+pub fn load_model(dir: Option<&Path>) -> Result<Model, String> {
+    match dir {
+        Some(d) => Model::load(d).map_err(|e| e.to_string()),
+        None => Ok(Model::embedded()),
+    }
+}
+
+pub fn read_input(path: &Path) -> Result<String, String> {
+    if path == Path::new("-") {
+        let mut s = String::new();
+        std::io::Read::read_to_string(&mut std::io::stdin(), &mut s).map_err(|e| format!("stdin: {e}"))?;
+        return Ok(s);
+    }
+    std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
+}
