@@ -65,35 +65,42 @@ fn active(kind: &PointKind, q: &LegPosture) -> bool {
 }
 
 /// Length of one element and dL/dq for the six coordinates.
+///
+/// Where both ends of a path segment ride on bodies that coordinate k moves,
+/// its rigid motion cannot change the segment's length: that term is exactly
+/// zero rather than the ~1e-17 m a cross product would leave, so a muscle
+/// has an exact zero moment arm about every joint it does not cross.
 fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture) -> (f64, [f64; N_COORD]) {
     ws.points.clear();
     ws.point_rates.clear();
+    ws.local_rates.clear();
+    ws.point_masks.clear();
     for p in e.path.iter().filter(|p| active(&p.kind, q)) {
         let frame = ws.frames[p.body.0 as usize];
-        let (local, local_rate) = match &p.kind {
-            PointKind::Fixed { location_m } | PointKind::Conditional { location_m, .. } => (*location_m, None),
+        let mut local_rate = [Vector3::zeros(); N_COORD];
+        let local = match &p.kind {
+            PointKind::Fixed { location_m } | PointKind::Conditional { location_m, .. } => *location_m,
             PointKind::Moving { coordinates, functions } => {
                 // OpenSim places a moving point at its coordinate clamped to the
-                // coordinate's range (but differentiates at the unclamped value).
-                let at = |a: usize| {
-                    let (lo, hi) = model.coordinate_range_rad(coordinates[a]);
-                    functions[a].value(q.0[coordinates[a].index].clamp(lo, hi))
-                };
-                (Vector3::new(at(0), at(1), at(2)), Some((coordinates, functions)))
+                // coordinate's range, but differentiates at the unclamped value.
+                let mut v = Vector3::zeros();
+                for axis in 0..3 {
+                    let c = coordinates[axis];
+                    let (lo, hi) = model.coordinate_range_rad(c);
+                    let qc = q.0[c.index];
+                    v[axis] = functions[axis].value(qc.clamp(lo, hi));
+                    let mut d = Vector3::zeros();
+                    d[axis] = functions[axis].derivative(qc);
+                    local_rate[c.index] += frame.rotation * d;
+                }
+                v
             }
         };
         let world = frame * Point3::from(local);
-        let mut rates = point_rates(model, ws, p.body, &world);
-        if let Some((coords, funcs)) = local_rate {
-            for axis in 0..3 {
-                let k = coords[axis].index;
-                let mut d = Vector3::zeros();
-                d[axis] = funcs[axis].derivative(q.0[k]);
-                rates[k] += frame.rotation * d;
-            }
-        }
+        ws.point_rates.push(point_rates(model, ws, p.body, &world));
+        ws.local_rates.push(local_rate);
+        ws.point_masks.push(model.coordinate_mask[p.body.0 as usize]);
         ws.points.push(world);
-        ws.point_rates.push(rates);
     }
     let mut length = 0.0;
     let mut dl = [0.0; N_COORD];
@@ -101,11 +108,17 @@ fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture
         let seg = ws.points[i] - ws.points[i - 1];
         let l = seg.norm();
         length += l;
-        if l > 0.0 {
-            let u = seg / l;
-            for k in 0..N_COORD {
-                dl[k] += u.dot(&(ws.point_rates[i][k] - ws.point_rates[i - 1][k]));
+        if l == 0.0 {
+            continue;
+        }
+        let u = seg / l;
+        let shared = ws.point_masks[i] & ws.point_masks[i - 1];
+        for k in 0..N_COORD {
+            let mut rel = ws.local_rates[i][k] - ws.local_rates[i - 1][k];
+            if shared & (1 << k) == 0 {
+                rel += ws.point_rates[i][k] - ws.point_rates[i - 1][k];
             }
+            dl[k] += u.dot(&rel);
         }
     }
     (length, dl)

@@ -19,6 +19,8 @@ pub struct Workspace {
     pub side: Option<crate::model::Side>,
     pub(crate) points: Vec<Point3<f64>>,
     pub(crate) point_rates: Vec<[Vector3<f64>; N_COORD]>,
+    pub(crate) local_rates: Vec<[Vector3<f64>; N_COORD]>,
+    pub(crate) point_masks: Vec<u8>,
     /// Muscle lengths of the last `muscle_geometry` call, m (Table A1 order).
     pub lengths: Vec<f64>,
     /// Moment arms of the last call, n_muscles x 6, m (OpenSim signs, r = -dL/dq).
@@ -42,6 +44,8 @@ impl Workspace {
             side: None,
             points: Vec::with_capacity(n_points),
             point_rates: Vec::with_capacity(n_points),
+            local_rates: Vec::with_capacity(n_points),
+            point_masks: Vec::with_capacity(n_points),
             lengths: vec![0.0; n],
             moment_arms: DMatrix::zeros(n, N_COORD),
         }
