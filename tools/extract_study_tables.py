@@ -438,8 +438,22 @@ def extract(doc):
         },
     }
 
+    def summary(table, rows, keys, units):
+        return {
+            "source": src(table) + " (Mean and sd rows)",
+            "units": units,
+            "mean": {k: num(rows["Mean"][i], table) for i, k in enumerate(keys)},
+            "sd": {k: num(rows["sd"][i], table) for i, k in enumerate(keys)},
+        }
+
     study = {
         "source": "legforce study dissertation (" + DOC + "): reference tables for validation",
+        "table_3_1": summary("3-1", t31, ["age_yr", "stature_cm", "mass_kg", "knee_height_cm",
+                                          "buttock_knee_length_cm", "hip_breadth_cm"],
+                             "as the field names (yr, cm, kg)"),
+        "table_3_4": summary("3-4", t34, ["hip_to_hip_cm", "femur_cm", "leg_cm"], "cm"),
+        "table_3_5": summary("3-5", t35, ["knee_flexion", "knee_extension", "hip_flexion",
+                                          "hip_extension", "hip_abduction", "hip_adduction"], "N"),
         "table_3_6": {
             "source": src("3-6"),
             "units": "N (peak resultant force on the foot plate)",
