@@ -7,4 +7,5 @@ pub mod cli;
 pub mod geometry;
 pub mod input;
 pub mod model;
+pub mod subjects;
 pub mod util;
