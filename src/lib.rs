@@ -8,4 +8,6 @@ pub mod geometry;
 pub mod input;
 pub mod model;
 pub mod subjects;
+pub mod tasks;
+pub mod tuning;
 pub mod util;
