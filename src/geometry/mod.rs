@@ -4,6 +4,7 @@
 
 pub mod kinematics;
 pub mod muscles;
+pub mod statics;
 pub mod workspace;
 
 pub use kinematics::{forward_kinematics, LegPosture};

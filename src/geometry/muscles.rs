@@ -54,7 +54,7 @@ pub fn muscle_geometry_at_current_pose<'w>(model: &Model, ws: &'w mut Workspace,
 pub const CONDITION_TOLERANCE_RAD: f64 = 1e-5;
 
 /// Is a path point part of the path at posture q? (OpenSim: min - 1e-5 <= q <= max + 1e-5.)
-fn active(kind: &PointKind, q: &LegPosture) -> bool {
+pub fn is_active(kind: &PointKind, q: &LegPosture) -> bool {
     match kind {
         PointKind::Conditional { coordinate, range_rad, .. } => {
             let v = q.0[coordinate.index];
@@ -75,7 +75,7 @@ fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture
     ws.point_rates.clear();
     ws.local_rates.clear();
     ws.point_masks.clear();
-    for p in e.path.iter().filter(|p| active(&p.kind, q)) {
+    for p in e.path.iter().filter(|p| is_active(&p.kind, q)) {
         let frame = ws.frames[p.body.0 as usize];
         let mut local_rate = [Vector3::zeros(); N_COORD];
         let local = match &p.kind {
@@ -83,17 +83,13 @@ fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture
             PointKind::Moving { coordinates, functions } => {
                 // OpenSim places a moving point at its coordinate clamped to the
                 // coordinate's range, but differentiates at the unclamped value.
-                let mut v = Vector3::zeros();
                 for axis in 0..3 {
                     let c = coordinates[axis];
-                    let (lo, hi) = model.coordinate_range_rad(c);
-                    let qc = q.0[c.index];
-                    v[axis] = functions[axis].value(qc.clamp(lo, hi));
                     let mut d = Vector3::zeros();
-                    d[axis] = functions[axis].derivative(qc);
+                    d[axis] = functions[axis].derivative(q.0[c.index]);
                     local_rate[c.index] += frame.rotation * d;
                 }
-                v
+                moving_location(model, &p.kind, q)
             }
         };
         let world = frame * Point3::from(local);
@@ -122,6 +118,17 @@ fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture
         }
     }
     (length, dl)
+}
+
+/// Location of a moving point in its body frame at q (coordinate clamped to its range, as OpenSim).
+pub fn moving_location(model: &Model, kind: &PointKind, q: &LegPosture) -> Vector3<f64> {
+    match kind {
+        PointKind::Moving { coordinates, functions } => Vector3::from_fn(|axis, _| {
+            let (lo, hi) = model.coordinate_range_rad(coordinates[axis]);
+            functions[axis].value(q.0[coordinates[axis].index].clamp(lo, hi))
+        }),
+        PointKind::Fixed { location_m } | PointKind::Conditional { location_m, .. } => *location_m,
+    }
 }
 
 /// Lengths (m) of one leg's muscles at `q`, without derivatives: for checks by finite differences.
