@@ -1,0 +1,104 @@
+//! Min/max recruitment in two stages.
+//!
+//! 1. LP: `min beta  s.t.  A a = b,  a_i <= beta,  lower <= a <= upper,  beta >= 0`
+//!    (`beta` is not bounded by 1).
+//! 2. SOCP: with `cap = beta* (1 + level_rel_tol) + level_abs_tol`,
+//!    `min t  s.t.  ||a||_2 <= t,  A a = b,  lower <= a <= min(upper, cap)`.
+//!    Strictly convex in `a`, so the activations are unique and continuous in `d`;
+//!    the reported maximum lies in `[beta*, cap]`.
+
+use super::conic::{ConicModel, Outcome, RowTag, StageOutcome};
+use super::problem::RecruitmentProblem;
+use super::scaling::Scaled;
+use super::settings::RecruitSettings;
+use super::solution::{RecruitStatus, Run};
+
+/// One level LP: `min beta` over the muscles marked free (`a_i <= beta`);
+/// the others are held by `ub`. Variables: `a` (0..n), `beta` (n).
+/// Returns the model, the outcome and the row index of each free muscle's level row.
+pub(crate) fn level_lp(
+    sc: &Scaled,
+    ub: &[f64],
+    free: &[bool],
+    settings: &RecruitSettings,
+    name: &str,
+) -> (ConicModel, StageOutcome, Vec<Option<usize>>) {
+    let n = sc.n;
+    let beta = n;
+    let mut model = ConicModel::new(n + 1);
+    model.cost(beta, 1.0);
+    model.feasibility(sc, ub);
+    let mut rows = vec![None; n];
+    for i in 0..n {
+        if free[i] {
+            rows[i] = Some(model.le(&[(i, 1.0), (beta, -1.0)], 0.0, RowTag::Level));
+        }
+    }
+    model.le(&[(beta, -1.0)], 0.0, RowTag::Other);
+    let out = model.solve(settings, name);
+    (model, out, rows)
+}
+
+/// `min ||a||_2` over the feasible set with activation caps `ub`. Variables `a`, `t`.
+pub(crate) fn min_norm(sc: &Scaled, ub: &[f64], settings: &RecruitSettings, name: &str) -> (ConicModel, StageOutcome) {
+    let n = sc.n;
+    let t = n;
+    let mut model = ConicModel::new(n + 1);
+    model.cost(t, 1.0);
+    model.feasibility(sc, ub);
+    let rest: Vec<usize> = (0..n).collect();
+    model.soc(t, &rest);
+    let out = model.solve(settings, name);
+    (model, out)
+}
+
+/// The level cap held in later stages.
+pub(crate) fn cap(level: f64, settings: &RecruitSettings) -> f64 {
+    level.max(0.0) * (1.0 + settings.level_rel_tol) + settings.level_abs_tol
+}
+
+/// Map a non-solved stage to a status.
+pub(crate) fn failed_status(p: &RecruitmentProblem, model: &ConicModel, out: &StageOutcome) -> RecruitStatus {
+    match out.outcome() {
+        Outcome::Solved => RecruitStatus::Solved,
+        Outcome::Infeasible => RecruitStatus::Infeasible { reason: model.explain_infeasible(p, &out.z) },
+        Outcome::MaxIterations => RecruitStatus::MaxIterations,
+        Outcome::Failed(detail) => RecruitStatus::NumericalError { detail },
+    }
+}
+
+/// Finite activations of a stage, if any.
+pub(crate) fn activations_of(out: &StageOutcome, n: usize) -> Option<Vec<f64>> {
+    if out.finite && out.x.len() >= n {
+        Some(out.x[..n].to_vec())
+    } else {
+        None
+    }
+}
+
+/// Min/max followed by the min-norm stage.
+pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings) -> Run {
+    let n = sc.n;
+    let free = vec![true; n];
+    let (model, lp, _) = level_lp(sc, &sc.upper, &free, settings, "minmax-lp");
+    let mut stages = vec![lp.info.clone()];
+    if lp.outcome() != Outcome::Solved {
+        return Run { activations: activations_of(&lp, n), status: failed_status(p, &model, &lp), stages, levels: vec![] };
+    }
+    let beta = lp.x[n].max(0.0);
+    let c = cap(beta, settings);
+    let ub: Vec<f64> = sc.upper.iter().map(|&u| u.min(c)).collect();
+    let (model2, soc) = min_norm(sc, &ub, settings, "min-norm-soc");
+    stages.push(soc.info.clone());
+    if soc.outcome() != Outcome::Solved {
+        // keep the LP's (feasible, optimal) point; report why uniqueness failed
+        let status = match failed_status(p, &model2, &soc) {
+            RecruitStatus::Infeasible { reason } => RecruitStatus::NumericalError {
+                detail: format!("min-norm stage reported infeasible after a solved LP: {reason}"),
+            },
+            s => s,
+        };
+        return Run { activations: activations_of(&lp, n), status, stages, levels: vec![beta] };
+    }
+    Run { activations: activations_of(&soc, n), status: RecruitStatus::Solved, stages, levels: vec![beta] }
+}

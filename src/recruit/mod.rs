@@ -1,0 +1,50 @@
+//! Muscle recruitment: a pure, deterministic solver over matrices.
+//!
+//! Given moment arms `C` (n_dof x n_muscles, m), demand `d` (N·m), strengths `N`
+//! (N), optional activation bounds and free supports `S`, find activations
+//! `a = f / N` with `C f + S s = d` by one of the [`Criterion`]s. Every solve is one
+//! or more Clarabel interior-point solves on a row-scaled system in activations
+//! (see `scaling.rs`); the answer is clamped to the bounds, the supports are
+//! recovered by least squares and the residual is checked (`solution.rs`).
+//!
+//! No I/O, no geometry, no panics on numerical trouble: malformed input is a
+//! [`ProblemError`]; everything else is a [`RecruitStatus`] in the [`Recruitment`].
+
+mod conic;
+mod lexicographic;
+mod minmax;
+mod polynomial;
+mod problem;
+mod scaling;
+mod settings;
+mod solution;
+
+pub use problem::{Criterion, ProblemError, RecruitmentProblem};
+pub use settings::RecruitSettings;
+pub use solution::{RecruitStatus, Recruitment, StageInfo};
+
+use std::time::Instant;
+
+/// Solve a recruitment problem.
+///
+/// `Err` only for malformed input or settings; numerical outcomes (including
+/// infeasibility and iteration caps) are in [`Recruitment::status`].
+pub fn solve(p: &RecruitmentProblem, settings: &RecruitSettings) -> Result<Recruitment, ProblemError> {
+    p.validate()?;
+    settings.validate()?;
+    let start = Instant::now();
+    let run = match scaling::reduce(p) {
+        Err(reason) => solution::Run {
+            activations: None,
+            status: RecruitStatus::Infeasible { reason },
+            stages: Vec::new(),
+            levels: Vec::new(),
+        },
+        Ok(sc) => match p.criterion {
+            Criterion::MinMax => minmax::solve(p, &sc, settings),
+            Criterion::MinMaxLexicographic => lexicographic::solve(p, &sc, settings),
+            Criterion::Polynomial { power } => polynomial::solve(p, &sc, settings, power),
+        },
+    };
+    Ok(solution::assemble(p, settings, run, start))
+}

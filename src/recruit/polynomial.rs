@@ -1,0 +1,37 @@
+//! Polynomial recruitment: `min sum a_i^p`, p = 2 or 3, no implicit upper bound.
+//!
+//! * p = 2: `min t  s.t.  ||a||_2 <= t` (one second-order cone; same minimizer as
+//!   `sum a_i^2`).
+//! * p = 3: `min sum t_i  s.t.  (t_i, y, a_i) in K_pow(1/3),  y = 1`, i.e.
+//!   `t_i^(1/3) >= |a_i|`, and `a_i >= lower_i >= 0`, so `t_i >= a_i^3`.
+
+use super::conic::{ConicModel, Outcome, RowTag};
+use super::minmax::{activations_of, failed_status, min_norm};
+use super::problem::RecruitmentProblem;
+use super::scaling::Scaled;
+use super::settings::RecruitSettings;
+use super::solution::{RecruitStatus, Run};
+
+pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings, power: u32) -> Run {
+    let n = sc.n;
+    let (model, out) = if power == 2 {
+        min_norm(sc, &sc.upper, settings, "poly2-soc")
+    } else {
+        // variables: a (0..n), t (n..2n), y (2n)
+        let y = 2 * n;
+        let mut model = ConicModel::new(2 * n + 1);
+        for i in 0..n {
+            model.cost(n + i, 1.0);
+        }
+        model.feasibility(sc, &sc.upper);
+        model.eq(&[(y, 1.0)], 1.0, RowTag::Other);
+        for i in 0..n {
+            model.pow(1.0 / 3.0, n + i, y, i);
+        }
+        let out = model.solve(settings, "poly3-pow");
+        (model, out)
+    };
+    let stages = vec![out.info.clone()];
+    let status = if out.outcome() == Outcome::Solved { RecruitStatus::Solved } else { failed_status(p, &model, &out) };
+    Run { activations: activations_of(&out, n), status, stages, levels: vec![] }
+}
