@@ -16,6 +16,7 @@
 
 use super::conic::{ConicModel, Outcome};
 use super::minmax::{activations_of, cap, failed_status, level_lp, min_norm};
+use super::polish::polish;
 use super::problem::RecruitmentProblem;
 use super::scaling::Scaled;
 use super::settings::RecruitSettings;
@@ -62,7 +63,7 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
                 s => s,
             };
             let activations = if stage == 0 { activations_of(&out, n) } else { last };
-            return Run { activations, status, stages, levels };
+            return Run { activations, status, stages, levels, polished: false };
         }
         let beta = out.x[n].max(0.0);
         last = activations_of(&out, n);
@@ -126,7 +127,14 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
             },
             s => s,
         };
-        return Run { activations: last, status, stages, levels };
+        return Run { activations: last, status, stages, levels, polished: false };
     }
-    Run { activations: activations_of(&soc, n), status: RecruitStatus::Solved, stages, levels }
+    let polished = polish(sc, &ub, &model, &soc, 2);
+    Run {
+        polished: polished.is_some(),
+        activations: polished.or_else(|| activations_of(&soc, n)),
+        status: RecruitStatus::Solved,
+        stages,
+        levels,
+    }
 }

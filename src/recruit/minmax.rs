@@ -8,6 +8,7 @@
 //!    the reported maximum lies in `[beta*, cap]`.
 
 use super::conic::{ConicModel, Outcome, RowTag, StageOutcome};
+use super::polish::polish;
 use super::problem::RecruitmentProblem;
 use super::scaling::Scaled;
 use super::settings::RecruitSettings;
@@ -83,7 +84,7 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
     let (model, lp, _) = level_lp(sc, &sc.upper, &free, settings, "minmax-lp");
     let mut stages = vec![lp.info.clone()];
     if lp.outcome() != Outcome::Solved {
-        return Run { activations: activations_of(&lp, n), status: failed_status(p, &model, &lp), stages, levels: vec![] };
+        return Run { activations: activations_of(&lp, n), status: failed_status(p, &model, &lp), stages, levels: vec![], polished: false };
     }
     let beta = lp.x[n].max(0.0);
     let c = cap(beta, settings);
@@ -98,7 +99,14 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
             },
             s => s,
         };
-        return Run { activations: activations_of(&lp, n), status, stages, levels: vec![beta] };
+        return Run { activations: activations_of(&lp, n), status, stages, levels: vec![beta], polished: false };
     }
-    Run { activations: activations_of(&soc, n), status: RecruitStatus::Solved, stages, levels: vec![beta] }
+    let polished = polish(sc, &ub, &model2, &soc, 2);
+    Run {
+        polished: polished.is_some(),
+        activations: polished.or_else(|| activations_of(&soc, n)),
+        status: RecruitStatus::Solved,
+        stages,
+        levels: vec![beta],
+    }
 }

@@ -13,6 +13,7 @@
 mod conic;
 mod lexicographic;
 mod minmax;
+mod polish;
 mod polynomial;
 mod problem;
 mod scaling;
@@ -39,6 +40,7 @@ pub fn solve(p: &RecruitmentProblem, settings: &RecruitSettings) -> Result<Recru
             status: RecruitStatus::Infeasible { reason },
             stages: Vec::new(),
             levels: Vec::new(),
+            polished: false,
         },
         Ok(sc) => match p.criterion {
             Criterion::MinMax => minmax::solve(p, &sc, settings),

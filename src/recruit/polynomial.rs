@@ -7,6 +7,7 @@
 
 use super::conic::{ConicModel, Outcome, RowTag};
 use super::minmax::{activations_of, failed_status, min_norm};
+use super::polish::polish;
 use super::problem::RecruitmentProblem;
 use super::scaling::Scaled;
 use super::settings::RecruitSettings;
@@ -32,6 +33,15 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
         (model, out)
     };
     let stages = vec![out.info.clone()];
-    let status = if out.outcome() == Outcome::Solved { RecruitStatus::Solved } else { failed_status(p, &model, &out) };
-    Run { activations: activations_of(&out, n), status, stages, levels: vec![] }
+    if out.outcome() != Outcome::Solved {
+        return Run { activations: activations_of(&out, n), status: failed_status(p, &model, &out), stages, levels: vec![], polished: false };
+    }
+    let polished = polish(sc, &sc.upper, &model, &out, power);
+    Run {
+        polished: polished.is_some(),
+        activations: polished.or_else(|| activations_of(&out, n)),
+        status: RecruitStatus::Solved,
+        stages,
+        levels: vec![],
+    }
 }

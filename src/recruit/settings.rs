@@ -64,7 +64,7 @@ impl Default for RecruitSettings {
             tight_ratio: 1e2,
             verify_rel_tol: 1e-6,
             max_residual_rel: 1e-6,
-            max_residual_abs: 1e-9,
+            max_residual_abs: 1e-6,
             strength_tol: 1e-9,
             equilibrate: true,
             presolve: true,

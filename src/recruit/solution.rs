@@ -87,6 +87,9 @@ pub struct Recruitment {
     /// Min/max levels found: [beta*] for MinMax, the successive group levels for
     /// MinMaxLexicographic (descending), empty for Polynomial.
     pub levels: Vec<f64>,
+    /// The strictly convex stage's answer was polished to its exact KKT point
+    /// (`polish.rs`); false: the interior-point answer stands.
+    pub polished: bool,
 }
 
 /// What a criterion hands back before polishing.
@@ -96,6 +99,7 @@ pub(crate) struct Run {
     pub status: RecruitStatus,
     pub stages: Vec<StageInfo>,
     pub levels: Vec<f64>,
+    pub polished: bool,
 }
 
 /// Clamp to the bounds, recover the supports, compute the residual, check it.
@@ -147,5 +151,6 @@ pub(crate) fn assemble(p: &RecruitmentProblem, settings: &RecruitSettings, run: 
         stages: run.stages,
         residual_norm,
         levels: run.levels,
+        polished: run.polished,
     }
 }

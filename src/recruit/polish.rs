@@ -1,0 +1,182 @@
+//! Exact polishing of the strictly convex stages (min-norm and polynomial).
+//!
+//! The interior-point answer of `min sum phi(a_i)` (phi' = a^(p-1), p = 2 for the
+//! min-norm stages) is accurate only to about the square root of its duality gap.
+//! Its active set, read from the slack/dual pair of every bound row (active iff
+//! slack <= dual), fixes the bound-held muscles; the rest then solve the KKT system
+//! `a_F = g(A_F' lambda)`, `A_F a_F = b - A_B a_B` with `g = phi'^-1`: one SVD solve
+//! for p = 2 (the minimum-norm solution), Newton on `lambda` for p = 3. The
+//! polished point is accepted only if it satisfies the KKT conditions (free
+//! activations within their bounds, bound multipliers of the right sign) and lies
+//! near the interior-point answer; otherwise the interior-point answer stands.
+
+use super::conic::{ConicModel, RowTag, StageOutcome};
+use super::scaling::Scaled;
+use nalgebra::{DMatrix, DVector};
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Held {
+    Free,
+    Fixed,
+    Lower,
+    Upper,
+}
+
+/// Bound rows tagged in `model`, classified by the solved pair (s, z): held iff
+/// `s <= z * ratio` and `s <= slack_max`.
+fn active_set(model: &ConicModel, out: &StageOutcome, n: usize, ratio: f64, slack_max: f64) -> Vec<Held> {
+    let mut held = vec![Held::Free; n];
+    for (r, tag) in model.tags.iter().enumerate() {
+        let on = out.s[r] <= out.z[r] * ratio && out.s[r] <= slack_max;
+        match *tag {
+            RowTag::Fixed(i) => held[i] = Held::Fixed,
+            RowTag::Lower(i) if on => held[i] = Held::Lower,
+            RowTag::Upper(i) if on => held[i] = Held::Upper,
+            _ => {}
+        }
+    }
+    held
+}
+
+/// Active-set rules tried in turn: (slack/dual ratio, largest slack).
+/// The relaxed level cap sits `level_rel_tol` above the level, so a muscle the
+/// equalities pin at the level has a slack of that size and a dual near zero that the
+/// interior point may not resolve; the later rules free such small-but-nonzero slacks.
+const RULES: [(f64, f64); 3] = [(1.0, f64::INFINITY), (1.0, 1e-9), (1e-3, 1e-11)];
+
+/// Pseudo-inverse pieces of `m` (rows x cols): returns (U, sigma, V) with small singular values dropped.
+fn svd_parts(m: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>, DMatrix<f64>) {
+    let svd = m.clone().svd(true, true);
+    let u = svd.u.expect("U");
+    let vt = svd.v_t.expect("V'");
+    let smax = svd.singular_values.iter().cloned().fold(0.0, f64::max);
+    let tol = smax * 1e-13 * (m.nrows().max(m.ncols()) as f64);
+    let sig: Vec<f64> = svd.singular_values.iter().map(|&s| if s > tol { s } else { 0.0 }).collect();
+    (u, sig, vt.transpose())
+}
+
+/// Polish the answer `out` of `model` (activation variables `0..n`) for power `p`.
+pub(crate) fn polish(sc: &Scaled, ub: &[f64], model: &ConicModel, out: &StageOutcome, p: u32) -> Option<Vec<f64>> {
+    let n = sc.n;
+    let mut tried: Vec<Vec<Held>> = Vec::new();
+    for (ratio, slack_max) in RULES {
+        let held = active_set(model, out, n, ratio, slack_max);
+        if tried.contains(&held) {
+            continue;
+        }
+        if let Some(a) = polish_with(sc, ub, &out.x[..n], &held, p) {
+            return Some(a);
+        }
+        tried.push(held);
+    }
+    None
+}
+
+/// Solve the KKT system for one active set; `None` if it fails the checks.
+fn polish_with(sc: &Scaled, ub: &[f64], a_ipm: &[f64], held: &[Held], p: u32) -> Option<Vec<f64>> {
+    let n = sc.n;
+    let mut a: Vec<f64> = (0..n)
+        .map(|i| match held[i] {
+            Held::Lower | Held::Fixed => sc.lower[i],
+            Held::Upper => ub[i],
+            Held::Free => a_ipm[i],
+        })
+        .collect();
+    let free: Vec<usize> = (0..n).filter(|&i| held[i] == Held::Free).collect();
+    let m = sc.a.nrows();
+    let mut r = sc.b.clone();
+    for i in 0..n {
+        if held[i] != Held::Free {
+            for row in 0..m {
+                r[row] -= sc.a[(row, i)] * a[i];
+            }
+        }
+    }
+    let rscale = 1.0 + r.amax();
+    let mut lambda = DVector::<f64>::zeros(m);
+    if !free.is_empty() && m > 0 {
+        let af = DMatrix::from_fn(m, free.len(), |row, c| sc.a[(row, free[c])]);
+        if p == 2 {
+            // a_F = V S^-1 U' r (minimum-norm), lambda = U S^-2 U' r
+            let (u, sig, v) = svd_parts(&af);
+            let utr = u.tr_mul(&r);
+            let mut x = DVector::zeros(free.len());
+            for (k, &s) in sig.iter().enumerate() {
+                if s > 0.0 {
+                    x += v.column(k) * (utr[k] / s);
+                    lambda += u.column(k) * (utr[k] / (s * s));
+                }
+            }
+            for (c, &i) in free.iter().enumerate() {
+                a[i] = x[c];
+            }
+        } else {
+            // Newton on lambda for A_F sqrt(A_F' lambda) = r; start from the fit A_F' lambda ~ a_F^2.
+            let target = DVector::from_fn(free.len(), |c, _| a_ipm[free[c]].max(0.0).powi(2));
+            let (u, sig, v) = svd_parts(&af);
+            let vtt = v.tr_mul(&target);
+            for (k, &s) in sig.iter().enumerate() {
+                if s > 0.0 {
+                    lambda += u.column(k) * (vtt[k] / s);
+                }
+            }
+            let mut converged = false;
+            for _ in 0..50 {
+                let y = af.tr_mul(&lambda);
+                if y.iter().any(|&v| !(v > 0.0)) {
+                    return None;
+                }
+                let x = y.map(f64::sqrt);
+                let f = &af * &x - &r;
+                if f.amax() <= 1e-14 * rscale {
+                    converged = true;
+                    for (c, &i) in free.iter().enumerate() {
+                        a[i] = x[c];
+                    }
+                    break;
+                }
+                let mut j = DMatrix::<f64>::zeros(m, m);
+                for c in 0..free.len() {
+                    let w = 0.5 / x[c];
+                    let col = af.column(c);
+                    j += col * col.transpose() * w;
+                }
+                let step = j.svd(true, true).solve(&f, 1e-15).ok()?;
+                lambda -= step;
+            }
+            if !converged {
+                return None;
+            }
+        }
+    }
+    // KKT checks
+    let mut resid = r.clone();
+    for &i in &free {
+        for row in 0..m {
+            resid[row] -= sc.a[(row, i)] * a[i];
+        }
+    }
+    if resid.amax() > 1e-11 * rscale {
+        return None;
+    }
+    let scale_a = 1.0 + a_ipm.iter().cloned().fold(0.0, f64::max);
+    let grad = |v: f64| if p == 2 { v } else { v * v };
+    let aty = sc.a.tr_mul(&lambda);
+    let gscale = 1e-12 + a.iter().map(|&v| grad(v).abs()).fold(0.0, f64::max);
+    for i in 0..n {
+        let mu = grad(a[i]) - aty[i];
+        let ok = match held[i] {
+            Held::Free => a[i] >= sc.lower[i] - 1e-10 * scale_a && a[i] <= ub[i] + 1e-10 * scale_a,
+            Held::Lower => mu >= -1e-7 * gscale,
+            Held::Upper => mu <= 1e-7 * gscale,
+            Held::Fixed => true,
+        };
+        if !ok || (a[i] - a_ipm[i]).abs() > 1e-3 * scale_a {
+            return None;
+        }
+    }
+    for i in 0..n {
+        a[i] = a[i].clamp(sc.lower[i], ub[i]);
+    }
+    Some(a)
+}
