@@ -7,6 +7,7 @@ pub mod cli;
 pub mod geometry;
 pub mod input;
 pub mod model;
+pub mod recruit;
 pub mod subjects;
 pub mod tasks;
 pub mod tuning;
