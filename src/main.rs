@@ -32,6 +32,15 @@ enum Command {
         #[arg(long)]
         model: Option<PathBuf>,
     },
+    /// Muscle forces for a braking/bracing task or a generic load case (JSON in, JSON on stdout).
+    Predict {
+        /// Request file, or - for stdin.
+        #[arg(long)]
+        input: PathBuf,
+        /// Model directory (default: the embedded musculoskeletal/delp1990).
+        #[arg(long)]
+        model: Option<PathBuf>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -40,6 +49,8 @@ fn main() -> ExitCode {
         Command::ImportOsim { osim, map, out } => cli::import_osim::run(&osim, &map, &out),
         Command::MomentArms { input, model } => cli::load_model(model.as_deref())
             .and_then(|m| cli::read_input(&input).and_then(|t| cli::moment_arms::run(&m, &t).map_err(|e| e.to_string()))),
+        Command::Predict { input, model } => cli::load_model(model.as_deref())
+            .and_then(|m| cli::read_input(&input).and_then(|t| cli::predict::run(&m, &t).map_err(|e| e.to_string()))),
     };
     match result {
         Ok(out) => {

@@ -1,0 +1,132 @@
+//! A load case: per leg a posture, external loads, free supports and
+//! activation bounds; solved by inverse statics plus muscle recruitment.
+//! This is the generic problem every task (braking, bracing, MVC tests) becomes.
+
+use crate::geometry::statics::{generalized_forces, joint_reactions, JointReactions, Load};
+use crate::geometry::{forward_kinematics, muscles::muscle_geometry_at_current_pose, LegPosture, Workspace};
+use crate::model::{Model, Side, LEG_COORDINATES, N_COORD};
+use crate::recruit::{self, Criterion, RecruitSettings, RecruitStatus, Recruitment, RecruitmentProblem};
+use nalgebra::{DMatrix, DVector, Isometry3};
+
+/// One leg of a load case.
+#[derive(Clone, Debug)]
+pub struct LegCase {
+    pub side: Side,
+    pub posture: LegPosture,
+    pub loads: Vec<Load>,
+    /// Coordinates (indices into LEG_COORDINATES) held by free generalized
+    /// reactions of the environment (seat, footplate, test rig): unknowns
+    /// solved with the muscle forces, neither bounded nor penalized.
+    pub supports: Vec<usize>,
+    /// Strengths of the 35 muscles (Table A1 order), N.
+    pub strengths: Vec<f64>,
+    /// Activation bounds per muscle (Table A1 order); None = [0, inf).
+    pub lower: Option<Vec<f64>>,
+    pub upper: Option<Vec<f64>>,
+}
+
+/// A whole load case on one (already scaled) model.
+#[derive(Clone, Debug)]
+pub struct LoadCase {
+    pub pelvis: Isometry3<f64>,
+    pub gravity: bool,
+    pub criterion: Criterion,
+    pub legs: Vec<LegCase>,
+}
+
+/// The solved leg.
+#[derive(Clone, Debug)]
+pub struct LegSolution {
+    pub side: Side,
+    pub posture: LegPosture,
+    pub strengths: Vec<f64>,
+    pub recruitment: Recruitment,
+    /// Moments the muscles produce, C f, N m per coordinate.
+    pub muscle_moments: [f64; N_COORD],
+    /// Reactions of the supports, N m, with their coordinate indices.
+    pub supports: Vec<(usize, f64)>,
+    /// Joint forces, world frame, N: all forces, and muscle tension alone.
+    pub reactions: JointReactions,
+    pub muscle_reactions: JointReactions,
+    /// Muscle lengths at the posture, m (Table A1 order).
+    pub lengths: Vec<f64>,
+    /// Moment arms at the posture, 35 x 6, m.
+    pub moment_arms: DMatrix<f64>,
+    /// Time spent in geometry (kinematics, lengths, moment arms, loads), microseconds.
+    pub geometry_us: u64,
+}
+
+#[derive(Clone, Debug)]
+pub struct Solution {
+    pub legs: Vec<LegSolution>,
+    pub criterion: Criterion,
+}
+
+impl Solution {
+    /// The largest activation over the legs solved.
+    pub fn max_activation(&self) -> f64 {
+        self.legs.iter().map(|l| l.recruitment.max_activation).fold(0.0, f64::max)
+    }
+    pub fn within_strength(&self) -> bool {
+        self.legs.iter().all(|l| l.recruitment.within_strength)
+    }
+}
+
+/// Why a load case has no answer.
+#[derive(Clone, Debug, thiserror::Error)]
+pub enum SolveError {
+    #[error("{side} leg: {reason}")]
+    Infeasible { side: &'static str, reason: String },
+    #[error("{side} leg: the solver did not converge ({status})")]
+    Numerical { side: &'static str, status: String },
+    #[error("{0}")]
+    Problem(String),
+}
+
+/// Solve each leg on its own: the legs share no unknowns, and each leg's
+/// min/max is its own (a joint solve would leave the less loaded leg's
+/// answer at the other leg's level).
+pub fn solve(model: &Model, case: &LoadCase, ws: &mut Workspace, settings: &RecruitSettings) -> Result<Solution, SolveError> {
+    let mut legs = Vec::with_capacity(case.legs.len());
+    for leg in &case.legs {
+        legs.push(solve_leg(model, case, leg, ws, settings)?);
+    }
+    Ok(Solution { legs, criterion: case.criterion })
+}
+
+fn solve_leg(model: &Model, case: &LoadCase, leg: &LegCase, ws: &mut Workspace, settings: &RecruitSettings) -> Result<LegSolution, SolveError> {
+    let t0 = std::time::Instant::now();
+    forward_kinematics(model, ws, leg.side, &leg.posture, &case.pelvis);
+    let q_ext = generalized_forces(model, ws, leg.side, &leg.loads, case.gravity);
+    let geometry = muscle_geometry_at_current_pose(model, ws, leg.side, &leg.posture);
+    let lengths = geometry.lengths.to_vec();
+    let moment_arms = geometry.moment_arms.clone();
+    let geometry_us = t0.elapsed().as_micros() as u64;
+    let n = lengths.len();
+    let c = moment_arms.transpose();
+    let d = DVector::from_iterator(N_COORD, q_ext.iter().map(|q| -q));
+    let mut s = DMatrix::zeros(N_COORD, leg.supports.len());
+    for (j, &k) in leg.supports.iter().enumerate() {
+        s[(k, j)] = 1.0;
+    }
+    let problem = RecruitmentProblem::new(c.clone(), d, DVector::from_vec(leg.strengths.clone()))
+        .with_criterion(case.criterion)
+        .with_supports(s)
+        .with_bounds(leg.lower.clone().map(DVector::from_vec), leg.upper.clone().map(DVector::from_vec))
+        .with_names(model.muscle_names.clone(), LEG_COORDINATES.iter().map(|c| c.to_string()).collect());
+    let side = leg.side.name();
+    let r = recruit::solve(&problem, settings).map_err(|e| SolveError::Problem(e.to_string()))?;
+    match &r.status {
+        RecruitStatus::Solved => {}
+        RecruitStatus::Infeasible { reason } => return Err(SolveError::Infeasible { side, reason: reason.clone() }),
+        other => return Err(SolveError::Numerical { side, status: other.to_string() }),
+    }
+    let produced = &c * &r.forces;
+    let mut muscle_moments = [0.0; N_COORD];
+    muscle_moments.copy_from_slice(produced.as_slice());
+    let supports = leg.supports.iter().zip(r.supports.iter()).map(|(&k, &v)| (k, v)).collect();
+    let forces: Vec<f64> = r.forces.iter().copied().collect();
+    debug_assert_eq!(forces.len(), n);
+    let (reactions, muscle_reactions) = joint_reactions(model, ws, leg.side, &leg.posture, &leg.loads, case.gravity, &forces);
+    Ok(LegSolution { side: leg.side, posture: leg.posture, strengths: leg.strengths.clone(), recruitment: r, muscle_moments, supports, reactions, muscle_reactions, lengths, moment_arms, geometry_us })
+}
