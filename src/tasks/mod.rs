@@ -3,6 +3,7 @@
 //! statics and recruitment; the answer is the response JSON the CLI prints
 //! and the service returns.
 
+pub mod channels;
 pub mod conventions;
 pub mod loadcase;
 pub mod request;
