@@ -1,0 +1,180 @@
+//! Predictions: the response contract, equilibrium, the study's qualitative
+//! pattern (Table 4-4), symmetry, bounds, and bad input naming the field.
+
+use legforce::model::Model;
+use legforce::tasks::predict_value;
+use serde_json::{json, Value};
+
+const GROUPS: &str = r#"{"knee_flexors":0.6225,"knee_extensors":0.561,"hip_abductors":0.554,"hip_adductors":0.593}"#;
+
+/// The six maximal conditions of Table 4-3 (hip, abduction, knee, ankle; X, Y, Z torque).
+const TABLE_4_3: [(&str, [f64; 4], [f64; 3]); 6] = [
+    ("one_foot_braking", [121.5, 94.6, 144.3, 88.7], [603.1, 347.6, 33.6]),
+    ("one_foot_braking", [115.4, 95.1, 125.8, 76.5], [564.6, 366.9, 33.2]),
+    ("one_foot_braking", [111.5, 95.0, 109.7, 64.3], [478.3, 356.1, 28.2]),
+    ("two_foot_bracing", [120.5, 97.3, 142.7, 88.6], [781.6, 398.0, 71.6]),
+    ("two_foot_bracing", [115.0, 99.7, 123.5, 75.4], [733.8, 439.5, 58.8]),
+    ("two_foot_bracing", [110.7, 99.9, 108.5, 64.4], [636.5, 424.0, 46.6]),
+];
+
+fn request(i: usize) -> Value {
+    let (task, p, f) = TABLE_4_3[i];
+    json!({
+        "subject": {"mass_kg": 74.4, "stature_cm": 178.4, "hip_to_hip_cm": 16.7, "femur_cm": 42.8, "leg_cm": 41.2},
+        "strength": {"groups": serde_json::from_str::<Value>(GROUPS).unwrap()},
+        "task": task,
+        "posture": {"convention": "seed", "hip_flexion": p[0], "hip_abduction": p[1], "knee": p[2], "ankle": p[3]},
+        "pedal": {"force_x_N": f[0], "force_y_N": f[1], "torque_z_Nm": f[2]},
+        "criterion": "minmax"
+    })
+}
+
+fn force(r: &Value, side: &str, name: &str) -> f64 {
+    r["muscles"].as_array().unwrap().iter().find(|m| m["name"] == name && m["side"] == side).unwrap()["force_N"].as_f64().unwrap()
+}
+
+#[test]
+fn response_has_the_contract_shape_and_equilibrium_holds() {
+    let model = Model::embedded();
+    for i in [0, 3] {
+        let r = predict_value(&model, &request(i)).unwrap();
+        let sides: Vec<&str> = if i < 3 { vec!["right"] } else { vec!["right", "left"] };
+        assert_eq!(r["muscles"].as_array().unwrap().len(), 35 * sides.len());
+        assert_eq!(r["solver"]["status"], "Solved");
+        for side in &sides {
+            for c in legforce::model::LEG_COORDINATES {
+                assert!(r["joint_moments_Nm"][side][c].is_number());
+                assert!(r["model_posture_deg"][side][c].is_number());
+            }
+            for j in ["hip", "knee", "ankle"] {
+                assert_eq!(r["joint_reactions_N"][side][j].as_array().unwrap().len(), 3);
+            }
+        }
+        let beta = r["max_activation"].as_f64().unwrap();
+        let max_a = r["muscles"].as_array().unwrap().iter().map(|m| m["activation"].as_f64().unwrap()).fold(0.0, f64::max);
+        assert!((beta - max_a).abs() <= 1e-9 * beta.max(1.0));
+        assert_eq!(r["within_strength"].as_bool().unwrap(), beta <= 1.0 + 1e-9);
+    }
+}
+
+#[test]
+fn seed_postures_map_as_documented() {
+    let model = Model::embedded();
+    let r = predict_value(&model, &request(1)).unwrap();
+    let q = &r["model_posture_deg"]["right"];
+    let close = |k: &str, v: f64| assert!((q[k].as_f64().unwrap() - v).abs() < 1e-9, "{k}");
+    close("hip_flexion", 180.0 - 115.4);
+    close("hip_adduction", 90.0 - 95.1);
+    close("knee_angle", -(180.0 - 125.8));
+    close("ankle_angle", 90.0 - 76.5);
+    close("hip_rotation", 0.0);
+    close("subtalar_angle", 0.0);
+}
+
+#[test]
+fn the_studys_pattern_holds() {
+    let model = Model::embedded();
+    let results: Vec<Value> = (0..6).map(|i| predict_value(&model, &request(i)).unwrap()).collect();
+    for (i, r) in results.iter().enumerate() {
+        // Antagonists idle under min/max: the toe extensors and the hamstrings.
+        for m in ["ExtensorDigitorumLongus", "ExtensorHallucisLongus", "Semitendinosus", "Semimembranosus", "BicepsFemorisCaputLongum", "BicepsFemorisCaputBreve"] {
+            assert!(force(r, "right", m) < 0.5, "condition {i}: {m} carries {} N", force(r, "right", m));
+        }
+        // Tibialis anterior is not zero here (docs/predictions.md): the pedal load
+        // asks for subtalar inversion about gait2392's oblique axis, and the
+        // min-norm tie-break shares it with TA at a low activation.
+        let ta = r["muscles"].as_array().unwrap().iter().find(|m| m["name"] == "TibialisAnterior").unwrap()["activation"].as_f64().unwrap();
+        assert!(ta < 0.2, "condition {i}: TA activation {ta}");
+        // Plantarflexors and knee extensors carry the load.
+        assert!(force(r, "right", "Soleus") > 400.0);
+        assert!(force(r, "right", "VastusLateralis") > 150.0);
+    }
+    for (a, b) in [(0, 1), (1, 2), (3, 4), (4, 5)] {
+        assert!(force(&results[b], "right", "Soleus") > force(&results[a], "right", "Soleus"), "soleus rises as the knee closes");
+        assert!(force(&results[b], "right", "VastusLateralis") > force(&results[a], "right", "VastusLateralis"), "vasti rise as the knee closes");
+    }
+    for k in 0..3 {
+        let one: f64 = ["Soleus", "VastusLateralis", "VastusMedialis", "VastusIntermedius"].iter().map(|m| force(&results[k], "right", m)).sum();
+        let two: f64 = ["Soleus", "VastusLateralis", "VastusMedialis", "VastusIntermedius"].iter().map(|m| force(&results[k + 3], "right", m)).sum();
+        assert!(one > two, "one-foot braking per leg exceeds two-foot bracing at knee target {k}");
+    }
+}
+
+#[test]
+fn two_foot_bracing_is_mirror_symmetric() {
+    let model = Model::embedded();
+    let r = predict_value(&model, &request(4)).unwrap();
+    for name in &model.muscle_names {
+        let (fr, fl) = (force(&r, "right", name), force(&r, "left", name));
+        assert!((fr - fl).abs() <= 1e-6 * fr.abs().max(1.0), "{name}: right {fr} left {fl}");
+    }
+    let (hr, hl) = (&r["joint_reactions_N"]["right"]["hip"], &r["joint_reactions_N"]["left"]["hip"]);
+    assert!((hr[0].as_f64().unwrap() - hl[0].as_f64().unwrap()).abs() < 1e-6 * 1000.0);
+    assert!((hr[2].as_f64().unwrap() + hl[2].as_f64().unwrap()).abs() < 1e-6 * 1000.0, "lateral components mirror");
+}
+
+#[test]
+fn a_lower_bound_imposes_co_contraction() {
+    let model = Model::embedded();
+    let mut req = request(2);
+    req["bounds"] = json!({"right": {"TibialisAnterior": {"lower": 0.2}}});
+    let r = predict_value(&model, &req).unwrap();
+    let ta = r["muscles"].as_array().unwrap().iter().find(|m| m["name"] == "TibialisAnterior").unwrap()["activation"].as_f64().unwrap();
+    assert!((ta - 0.2).abs() < 1e-6, "TA at its lower bound, got {ta}");
+    let base = predict_value(&model, &request(2)).unwrap();
+    assert!(force(&r, "right", "Soleus") > force(&base, "right", "Soleus"), "plantarflexors compensate the antagonist");
+}
+
+#[test]
+fn generic_load_case_balances_the_stated_loads() {
+    let model = Model::embedded();
+    let req = json!({
+        "posture": {"convention": "model", "right": {"hip_flexion": 60, "hip_adduction": -5, "hip_rotation": 0, "knee_angle": -70, "ankle_angle": 20, "subtalar_angle": 0}},
+        "loads": [{"side": "right", "body": "calcn", "point_m": [0.12, -0.01, 0.0], "force_N": [-300.0, 200.0, 0.0], "moment_Nm": [0.0, 0.0, 10.0]}],
+        "supports": ["hip_adduction", "hip_rotation"],
+        "gravity": false
+    });
+    let r = predict_value(&model, &req).unwrap();
+    assert_eq!(r["muscles"].as_array().unwrap().len(), 35);
+    let same = predict_value(&model, &req).unwrap();
+    assert_eq!(serde_json::to_string(&r["muscles"]).unwrap(), serde_json::to_string(&same["muscles"]).unwrap(), "bit-identical");
+}
+
+#[test]
+fn an_unsatisfiable_problem_gets_a_reason() {
+    let model = Model::embedded();
+    let mut req = request(0);
+    let all_zero: serde_json::Map<String, Value> = model.muscle_names.iter().map(|m| (m.clone(), json!({"upper": 0.0}))).collect();
+    req["bounds"] = json!({"right": all_zero});
+    let e = predict_value(&model, &req).unwrap_err();
+    assert_eq!(e.field, "(problem)");
+    assert!(e.reason.to_lowercase().contains("infeasible"), "{}", e.reason);
+}
+
+#[test]
+fn bad_input_names_the_field() {
+    let model = Model::embedded();
+    let cases: Vec<(&str, Value, &str)> = vec![
+        ("/task", json!("one_foot_pushing"), "task"),
+        ("/posture/convention", json!("dutch"), "posture.convention"),
+        ("/posture/knee", json!(200.0), "posture.knee"),
+        ("/posture/hip_flexion", json!(40.0), "posture.hip_flexion"),
+        ("/pedal/force_x_N", json!("NaN"), "pedal.force_x_N"),
+        ("/pedal/torque_z_Nm", json!("Infinity"), "pedal.torque_z_Nm"),
+        ("/subject/femur_cm", json!(100.0), "subject.femur_cm"),
+        ("/subject/leg_cm", json!(-4.0), "subject.leg_cm"),
+        ("/subject/hip_to_hip_cm", json!(5.0), "subject.hip_to_hip_cm"),
+        ("/strength/groups/knee_flexors", json!(-0.5), "strength.groups.knee_flexors"),
+        ("/strength/groups/ankle_people", json!(0.5), "strength.groups.ankle_people"),
+        ("/criterion", json!("maxmin"), "criterion"),
+        ("/pedal", json!({"force_x_N": 1.0}), "pedal.force_y_N"),
+    ];
+    for (ptr, value, field) in cases {
+        let mut req = request(0);
+        let (parent, key) = ptr.rsplit_once('/').unwrap();
+        let target = if parent.is_empty() { &mut req } else { req.pointer_mut(parent).unwrap() };
+        target[key] = value;
+        let e = predict_value(&model, &req).unwrap_err();
+        assert_eq!(e.field, field, "{ptr}: {e}");
+    }
+}
