@@ -12,3 +12,4 @@ pub mod subjects;
 pub mod tasks;
 pub mod tuning;
 pub mod util;
+pub mod validation;

@@ -27,6 +27,14 @@ pub fn predict_value(model: &Model, request: &Value) -> Result<Value, FieldError
     Ok(to_json(&scaled, &req, &solution))
 }
 
+/// Muscle density used by the study's FE model, kg/m^3 (section 5.2.1).
+pub const MUSCLE_DENSITY_KG_M3: f64 = 1056.0;
+
+/// Muscle mass at a length: density x PCSA x cos(pennation) x length (Table A1 PCSA and pennation).
+pub fn muscle_mass_kg(m: &crate::model::Muscle, length_m: f64) -> f64 {
+    MUSCLE_DENSITY_KG_M3 * m.pcsa_cm2 * 1e-4 * m.pennation_deg.to_radians().cos() * length_m
+}
+
 pub fn criterion_name(c: Criterion) -> &'static str {
     match c {
         Criterion::MinMax => "minmax",
@@ -61,6 +69,8 @@ pub fn to_json(model: &Model, req: &Request, s: &Solution) -> Value {
                 "name": name, "side": side,
                 "force_N": r.forces[i], "activation": r.activations[i], "strength_N": leg.strengths[i],
                 "group": m.group.map(|g| g.name()),
+                "length_m": leg.lengths[i],
+                "mass_kg": muscle_mass_kg(m, leg.lengths[i]),
             }));
         }
         moments.insert(side.into(), coords(&leg.muscle_moments));

@@ -1,0 +1,68 @@
+//! SVG plots for the reports (plotters, SVG backend: text is left to the viewer's fonts).
+
+use plotters::prelude::*;
+use std::path::Path;
+
+/// One scatter panel: points (x, y, filled?) on [0, max]^2 with the identity line.
+pub struct Panel<'a> {
+    pub title: String,
+    pub x_label: &'a str,
+    pub y_label: &'a str,
+    pub points: Vec<(f64, f64, bool)>,
+    pub max: f64,
+}
+
+/// A grid of scatter panels in one SVG file.
+pub fn scatter_grid(path: &Path, panels: &[Panel], cols: usize, caption: &str) -> Result<(), String> {
+    let rows = panels.len().div_ceil(cols);
+    let (w, h) = (300 * cols as u32, 280 * rows as u32 + 40);
+    let root = SVGBackend::new(path, (w, h)).into_drawing_area();
+    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let (top, body) = root.split_vertically(40);
+    top.draw(&Text::new(caption.to_string(), (10, 12), ("sans-serif", 18).into_font())).map_err(|e| err(&e))?;
+    for (area, p) in body.split_evenly((rows, cols)).iter().zip(panels) {
+        let mut chart = ChartBuilder::on(area)
+            .caption(&p.title, ("sans-serif", 15))
+            .margin(8)
+            .x_label_area_size(30)
+            .y_label_area_size(36)
+            .build_cartesian_2d(0.0..p.max, 0.0..p.max)
+            .map_err(|e| err(&e))?;
+        chart.configure_mesh().x_desc(p.x_label).y_desc(p.y_label).x_labels(5).y_labels(5).draw().map_err(|e| err(&e))?;
+        chart.draw_series(LineSeries::new([(0.0, 0.0), (p.max, p.max)], BLACK.mix(0.3))).map_err(|e| err(&e))?;
+        chart
+            .draw_series(p.points.iter().map(|&(x, y, filled)| {
+                let style = if filled { BLACK.filled() } else { RGBColor(150, 150, 150).filled() };
+                Circle::new((x.min(p.max), y.min(p.max)), 3, style)
+            }))
+            .map_err(|e| err(&e))?;
+    }
+    root.present().map_err(|e| err(&e))
+}
+
+/// Lines y(x), one per series (name, points), on explicit axis ranges.
+pub fn lines(path: &Path, title: &str, x_label: &str, y_label: &str, x: (f64, f64), y: (f64, f64), series: &[(String, Vec<(f64, f64)>)]) -> Result<(), String> {
+    let root = SVGBackend::new(path, (640, 420)).into_drawing_area();
+    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(36)
+        .y_label_area_size(48)
+        .build_cartesian_2d(x.0..x.1, y.0..y.1)
+        .map_err(|e| err(&e))?;
+    chart.configure_mesh().x_desc(x_label).y_desc(y_label).draw().map_err(|e| err(&e))?;
+    let palette = [BLACK, RED, BLUE, GREEN, MAGENTA, CYAN];
+    for (i, (name, pts)) in series.iter().enumerate() {
+        let color = palette[i % palette.len()];
+        chart
+            .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))
+            .map_err(|e| err(&e))?
+            .label(name.clone())
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], color.stroke_width(2)));
+    }
+    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(|e| err(&e))?;
+    root.present().map_err(|e| err(&e))
+}

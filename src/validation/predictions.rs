@@ -1,0 +1,296 @@
+//! The prediction half of `legforce validate`: Table 4-4 side by side for
+//! the six maximal conditions of Table 4-3, the 144 subject trials of
+//! Appendix C against measured EMG (Figure 4-5), and the evidence behind
+//! the conventions. Everything written is deterministic (no timings), so a
+//! test can regenerate it and fail on drift.
+
+use super::plot::{scatter_grid, Panel};
+use crate::model::Model;
+use crate::tasks::{channels, predict_value};
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+use std::path::Path;
+
+pub const CONDITIONS: [&str; 6] = ["one_foot_braking_max_120", "one_foot_braking_max_105", "one_foot_braking_max_90", "two_foot_bracing_max_120", "two_foot_bracing_max_105", "two_foot_bracing_max_90"];
+
+/// Muscle groups for comparing with Table 4-4 (Table 4-1 names the strength groups; these are the functional ones the study's text uses).
+pub const REPORT_GROUPS: [(&str, &[&str]); 5] = [
+    ("plantarflexors", &["Soleus", "Gastrocnemius", "FlexorDigitorumLongus", "FlexorHallucisLongus", "TibialisPosterior", "PeroneusBrevis"]),
+    ("knee extensors", &["VastusLateralis", "VastusMedialis", "VastusIntermedius", "RectusFemoris"]),
+    ("hip abductors", &["GluteusMinimus1", "GluteusMinimus2", "GluteusMinimus3", "GluteusMedius1", "GluteusMedius2", "GluteusMedius3", "TensorFasciaeLatae"]),
+    ("hip adductors", &["AdductorLongus", "AdductorMagnus1", "AdductorMagnus2", "AdductorMagnus3"]),
+    ("antagonists", &["TibialisAnterior", "ExtensorDigitorumLongus", "ExtensorHallucisLongus", "Semitendinosus", "Semimembranosus", "BicepsFemorisCaputLongum", "BicepsFemorisCaputBreve"]),
+];
+
+fn read_json(path: &Path) -> Result<Value, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap_or(f64::NAN)
+}
+
+/// A task request for one condition of a subject file (Appendix C or Table 4-3).
+pub fn condition_request(subject: &Value, condition: &Value, factors: &Value, criterion: &str) -> Value {
+    let a = &subject["anthropometry"];
+    let s = &subject["segments"];
+    json!({
+        "subject": {"mass_kg": a["mass_kg"], "stature_cm": a["stature_cm"], "hip_to_hip_cm": s["hip_to_hip_cm"], "femur_cm": s["femur_cm"], "leg_cm": s["leg_cm"]},
+        "strength": {"groups": factors},
+        "task": condition["task"],
+        "posture": condition["posture"],
+        "pedal": condition["pedal"],
+        "criterion": criterion,
+    })
+}
+
+fn force(r: &Value, side: &str, name: &str) -> f64 {
+    r["muscles"].as_array().and_then(|ms| ms.iter().find(|m| m["name"] == name && m["side"] == side)).map(|m| f(&m["force_N"])).unwrap_or(f64::NAN)
+}
+
+fn group_sum(r: &Value, names: &[&str]) -> f64 {
+    names.iter().map(|n| force(r, "right", n)).sum()
+}
+
+fn pearson(xs: &[f64], ys: &[f64]) -> f64 {
+    let n = xs.len() as f64;
+    let (mx, my) = (xs.iter().sum::<f64>() / n, ys.iter().sum::<f64>() / n);
+    let (mut sxy, mut sxx, mut syy) = (0.0, 0.0, 0.0);
+    for (x, y) in xs.iter().zip(ys) {
+        sxy += (x - mx) * (y - my);
+        sxx += (x - mx) * (x - mx);
+        syy += (y - my) * (y - my);
+    }
+    if sxx == 0.0 || syy == 0.0 {
+        f64::NAN
+    } else {
+        sxy / (sxx * syy).sqrt()
+    }
+}
+
+fn fmt_num(x: f64) -> String {
+    if x.is_nan() {
+        "n/a".into()
+    } else {
+        format!("{x:.1}")
+    }
+}
+
+fn ratio(ours: f64, study: f64) -> String {
+    if study.abs() < 1e-9 {
+        if ours.abs() < 0.5 {
+            "0 = 0".into()
+        } else {
+            "(study 0)".into()
+        }
+    } else {
+        format!("{:.2}", ours / study)
+    }
+}
+
+/// Run everything, write the plots and data files into `out`, return the Markdown.
+pub fn write(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dyn FnMut(&str)) -> Result<String, String> {
+    let average = read_json(&subjects_dir.join("average.json"))?;
+    let tables = read_json(&subjects_dir.join("study_tables.json"))?;
+    let factors = average["study"]["strength_factors"].clone();
+    let mut md = String::new();
+    let cond = |name: &str| average["conditions"].as_array().and_then(|cs| cs.iter().find(|c| c["test"] == name)).cloned().ok_or_else(|| format!("average.json lacks {name}"));
+    let t44 = &tables["table_4_4"]["muscles"];
+
+    // Part A: the six maximal conditions, both criteria.
+    let mut results = Vec::new();
+    for crit in ["minmax", "minmax_lexicographic"] {
+        let mut row = Vec::new();
+        for name in CONDITIONS {
+            progress(&format!("Table 4-3 {name} ({crit})"));
+            let req = condition_request(&average, &cond(name)?, &factors, crit);
+            row.push(predict_value(model, &req).map_err(|e| format!("{name}: {e}"))?);
+        }
+        results.push((crit, row));
+    }
+    writeln!(md, "## 1. Table 4-4 side by side: the six maximal conditions of Table 4-3\n").unwrap();
+    writeln!(md, "The study's mean subject (`subjects/average.json`: 74.4 kg, 178.4 cm, segments 16.7 / 42.8 / 41.2 cm), the mean Table 4-2 factors (knee flexors 0.6225, knee extensors 0.561, hip abductors 0.554, hip adductors 0.593), the postures and pedal loads of Table 4-3 in the study's conventions (docs/conventions.md). Forces in N, right leg; two-foot bracing splits the totals evenly over the feet. Ratio = legforce / study.\n").unwrap();
+    for (crit, row) in &results {
+        writeln!(md, "### Criterion `{crit}`\n").unwrap();
+        writeln!(md, "| group | {} |", CONDITIONS.iter().map(|c| c.replace("_max_", " ")).collect::<Vec<_>>().join(" | ")).unwrap();
+        writeln!(md, "|---|{}", "---|".repeat(6)).unwrap();
+        writeln!(md, "| largest activation | {} |", row.iter().map(|r| format!("{:.3}", f(&r["max_activation"]))).collect::<Vec<_>>().join(" | ")).unwrap();
+        for (g, names) in REPORT_GROUPS {
+            let cells: Vec<String> = row
+                .iter()
+                .zip(CONDITIONS)
+                .map(|(r, c)| {
+                    let ours = group_sum(r, names);
+                    let study: f64 = names.iter().map(|n| f(&t44[n]["forces_N"][c])).sum();
+                    format!("{} / {} ({})", fmt_num(ours), fmt_num(study), ratio(ours, study))
+                })
+                .collect();
+            writeln!(md, "| {g}: ours / study (ratio) | {} |", cells.join(" | ")).unwrap();
+        }
+        writeln!(md).unwrap();
+    }
+    let minmax = &results[0].1;
+    writeln!(md, "### Per muscle, criterion `minmax` (ours / study)\n").unwrap();
+    writeln!(md, "| muscle | {} |", CONDITIONS.iter().map(|c| c.replace("_max_", " ")).collect::<Vec<_>>().join(" | ")).unwrap();
+    writeln!(md, "|---|{}", "---|".repeat(6)).unwrap();
+    for name in &model.muscle_names {
+        let cells: Vec<String> = minmax.iter().zip(CONDITIONS).map(|(r, c)| format!("{} / {}", fmt_num(force(r, "right", name)), fmt_num(f(&t44[name]["forces_N"][c])))).collect();
+        writeln!(md, "| {name} | {} |", cells.join(" | ")).unwrap();
+    }
+    writeln!(md).unwrap();
+    // The done criteria of the prediction issue, checked and stated.
+    writeln!(md, "### Checks against the study's pattern (`minmax`)\n").unwrap();
+    let pf = REPORT_GROUPS[0].1;
+    let ke = REPORT_GROUPS[1].1;
+    for (i, c) in CONDITIONS.iter().enumerate() {
+        let r = &minmax[i];
+        let study_pf: f64 = pf.iter().map(|n| f(&t44[n]["forces_N"][c])).sum();
+        let study_ke: f64 = ke.iter().map(|n| f(&t44[n]["forces_N"][c])).sum();
+        let (rp, rk) = (group_sum(r, pf) / study_pf, group_sum(r, ke) / study_ke);
+        let ke_rule = if c.ends_with("120") { "(not required at 120)" } else if (rk - 1.0).abs() <= 0.4 { "within +-40%" } else { "OUTSIDE +-40%" };
+        writeln!(md, "- {c}: plantarflexors {rp:.2}x the study ({}), knee extensors {rk:.2}x {ke_rule}", if (rp - 1.0).abs() <= 0.4 { "within +-40%" } else { "OUTSIDE +-40%" }).unwrap();
+    }
+    let rising = |name: &str| (0..2).all(|k| force(&minmax[k + 1], "right", name) > force(&minmax[k], "right", name)) && (3..5).all(|k| force(&minmax[k + 1], "right", name) > force(&minmax[k], "right", name));
+    writeln!(md, "- Soleus rises as the knee closes from 120 to 90 degrees: {}; vastus lateralis: {}.", rising("Soleus"), rising("VastusLateralis")).unwrap();
+    let per_leg = |r: &Value| group_sum(r, pf) + group_sum(r, ke);
+    writeln!(md, "- One-foot braking per leg exceeds two-foot bracing (plantarflexors + knee extensors): {}.", (0..3).all(|k| per_leg(&minmax[k]) > per_leg(&minmax[k + 3]))).unwrap();
+    let idle: Vec<String> = REPORT_GROUPS[4].1.iter().map(|n| format!("{n} {}", minmax.iter().map(|r| format!("{:.0}", force(r, "right", n))).collect::<Vec<_>>().join("/"))).collect();
+    writeln!(md, "- Antagonists (N, six conditions): {}. Hamstrings and toe extensors stay at zero; tibialis anterior does not (section 3).", idle.join("; ")).unwrap();
+    let hipflex: Vec<String> = ["Sartorius", "Gracilis", "Iliopsoas", "RectusFemoris"].iter().map(|n| format!("{n} {}", minmax.iter().map(|r| format!("{:.0}", force(r, "right", n))).collect::<Vec<_>>().join("/"))).collect();
+    writeln!(md, "- Hip flexors (N): {}. Sartorius and gracilis are hip flexors too and carry force where the hip flexion demand needs them.\n", hipflex.join("; ")).unwrap();
+
+    // Part B: evidence for the conventions.
+    md.push_str(&evidence(model, &average, &factors, &cond, progress)?);
+
+    // Part C: muscle mass.
+    let standing = json!({"posture": {"convention": "model", "right": zero_posture(), "left": zero_posture()}, "loads": [], "gravity": false});
+    let r = predict_value(model, &standing).map_err(|e| e.to_string())?;
+    let mass: f64 = r["muscles"].as_array().unwrap().iter().map(|m| f(&m["mass_kg"])).sum();
+    writeln!(md, "## 4. Muscle mass\n").unwrap();
+    writeln!(md, "Both legs at the standing posture (all coordinates 0), 1056 kg/m^3 x PCSA x cos(pennation) x path length (Table A1 PCSA and pennation, gait2392 path lengths): **{mass:.2} kg**, against the study's 17.75 kg. The path length is origin to insertion, tendon included; the study's FE muscles (section 5.2.1) evidently used shorter lengths, which the study does not print, so the difference is reported, not fitted.\n").unwrap();
+
+    // Part D: the 144 trials.
+    md.push_str(&trials(model, subjects_dir, out, progress)?);
+    Ok(md)
+}
+
+fn zero_posture() -> Value {
+    json!({"hip_flexion": 0, "hip_adduction": 0, "hip_rotation": 0, "knee_angle": 0, "ankle_angle": 0, "subtalar_angle": 0})
+}
+
+fn evidence(model: &Model, average: &Value, factors: &Value, cond: &dyn Fn(&str) -> Result<Value, String>, progress: &mut dyn FnMut(&str)) -> Result<String, String> {
+    let mut md = String::new();
+    writeln!(md, "## 2. Evidence for the conventions\n").unwrap();
+    // Foot line: the calcaneus X axis (heel to toe) against the horizontal.
+    writeln!(md, "### Foot line\n\nWith the seed mapping, the angle of the foot line (calcaneus X axis, heel to toe) above the horizontal in each condition; one inclined footplate should give about the same angle in all six:\n").unwrap();
+    let mut ws = crate::geometry::Workspace::new(model);
+    let mut angles = Vec::new();
+    for name in CONDITIONS {
+        let c = cond(name)?;
+        let p = &c["posture"];
+        let seed = crate::tasks::conventions::SeedPosture { hip_flexion: f(&p["hip_flexion"]), hip_abduction: f(&p["hip_abduction"]), knee: f(&p["knee"]), ankle: f(&p["ankle"]) };
+        let q = crate::geometry::LegPosture::from_degrees(seed.to_model_deg());
+        crate::geometry::forward_kinematics(model, &mut ws, crate::model::Side::Right, &q, &crate::tasks::conventions::pelvis_pose(crate::tasks::conventions::SEATBACK_DEG));
+        let calcn = crate::tasks::conventions::calcaneus(model, crate::model::Side::Right);
+        let x = ws.frames[calcn.0 as usize].rotation * nalgebra::Vector3::x();
+        angles.push(x.y.atan2(x.x).to_degrees());
+    }
+    writeln!(md, "| condition | {} |\n|---|{}\n| foot line (deg) | {} |\n", CONDITIONS.join(" | "), "---|".repeat(6), angles.iter().map(|a| format!("{a:.1}")).collect::<Vec<_>>().join(" | ")).unwrap();
+    // Sign conventions: flip the pedal Y force or the torque.
+    writeln!(md, "### Pedal signs\n\nThe same six conditions (`minmax`) with the documented signs, with the vertical force flipped, and with the torque flipped. Largest activation; plantarflexor and knee-extensor sums (N); antagonist sum (N):\n").unwrap();
+    writeln!(md, "| variant | {} |\n|---|{}", CONDITIONS.iter().map(|c| c.replace("_max_", " ")).collect::<Vec<_>>().join(" | "), "---|".repeat(6)).unwrap();
+    for (label, fy, mz) in [("as documented", 1.0, 1.0), ("force_y flipped", -1.0, 1.0), ("torque_z flipped", 1.0, -1.0)] {
+        let mut cells = Vec::new();
+        for name in CONDITIONS {
+            progress(&format!("signs {label} {name}"));
+            let mut c = cond(name)?;
+            c["pedal"]["force_y_N"] = json!(fy * f(&c["pedal"]["force_y_N"]));
+            c["pedal"]["torque_z_Nm"] = json!(mz * f(&c["pedal"]["torque_z_Nm"]));
+            let cell = match predict_value(model, &condition_request(average, &c, factors, "minmax")) {
+                Ok(r) => format!("{:.2}; {:.0}; {:.0}; {:.0}", f(&r["max_activation"]), group_sum(&r, REPORT_GROUPS[0].1), group_sum(&r, REPORT_GROUPS[1].1), group_sum(&r, REPORT_GROUPS[4].1)),
+                Err(e) => format!("no solution ({})", e.reason),
+            };
+            cells.push(cell);
+        }
+        writeln!(md, "| {label} | {} |", cells.join(" | ")).unwrap();
+    }
+    writeln!(md).unwrap();
+    // Demands: gravity, seatback angle, subtalar.
+    writeln!(md, "### Joint demands at 120 degrees and what moves them\n\nMuscle moments (N m) the one-foot 120-degree condition asks for, and the knee-extensor sum (N), under variations that are *not* adopted: they show where the differences from the study come from.\n").unwrap();
+    writeln!(md, "| variant | hip_flexion | knee_angle | ankle_angle | subtalar_angle | largest activation | knee extensors (N) |\n|---|---|---|---|---|---|---|").unwrap();
+    let base = cond(CONDITIONS[0])?;
+    let variants: Vec<(&str, Value)> = vec![
+        ("as documented (seatback 100 deg, gravity on)", condition_request(average, &base, factors, "minmax")),
+        ("gravity off", {
+            let mut r = condition_request(average, &base, factors, "minmax");
+            r["gravity"] = json!(false);
+            r
+        }),
+        ("torso line 4 deg further back (seatback 104)", {
+            let mut r = condition_request(average, &base, factors, "minmax");
+            r["seatback_deg"] = json!(104.0);
+            r
+        }),
+        ("torso line 8 deg further back (seatback 108)", {
+            let mut r = condition_request(average, &base, factors, "minmax");
+            r["seatback_deg"] = json!(108.0);
+            r
+        }),
+    ];
+    for (label, req) in variants {
+        progress(&format!("demand variant: {label}"));
+        let r = predict_value(model, &req).map_err(|e| e.to_string())?;
+        let jm = &r["joint_moments_Nm"]["right"];
+        writeln!(md, "| {label} | {:.1} | {:.1} | {:.1} | {:.1} | {:.3} | {:.0} |", f(&jm["hip_flexion"]), f(&jm["knee_angle"]), f(&jm["ankle_angle"]), f(&jm["subtalar_angle"]), f(&r["max_activation"]), group_sum(&r, REPORT_GROUPS[1].1)).unwrap();
+    }
+    writeln!(md).unwrap();
+    Ok(md)
+}
+
+fn trials(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dyn FnMut(&str)) -> Result<String, String> {
+    let mut md = String::new();
+    let mut rows = Vec::new(); // (subject, test, max?, channel, measured, predicted)
+    let mut failures = Vec::new();
+    for i in 1..=12 {
+        let subject = read_json(&subjects_dir.join(format!("subject{i:02}.json")))?;
+        let id = subject["id"].as_str().unwrap_or("?").to_string();
+        let factors = subject["study"]["strength_factors"].clone();
+        progress(&format!("144 trials: {id}"));
+        for c in subject["conditions"].as_array().ok_or("conditions")? {
+            let test = c["test"].as_str().unwrap_or("?").to_string();
+            match predict_value(model, &condition_request(&subject, c, &factors, "minmax")) {
+                Ok(r) => {
+                    let strengths: Vec<f64> = r["muscles"].as_array().unwrap().iter().filter(|m| m["side"] == "right").map(|m| f(&m["strength_N"])).collect();
+                    let forces: Vec<f64> = r["muscles"].as_array().unwrap().iter().filter(|m| m["side"] == "right").map(|m| f(&m["force_N"])).collect();
+                    for ch in channels::CHANNELS {
+                        let predicted = channels::channel_activation(model, crate::model::Side::Right, ch, &forces, &strengths).unwrap_or(f64::NAN);
+                        rows.push((id.clone(), test.clone(), c["level"] == "max", ch, f(&c["emg"][ch]), predicted));
+                    }
+                }
+                Err(e) => failures.push(format!("{id} {test}: {e}")),
+            }
+        }
+    }
+    let mut csv = String::from("subject,test,level,channel,measured_activation,predicted_activation\n");
+    for (s, t, max, ch, m, p) in &rows {
+        writeln!(csv, "{s},{t},{},{ch},{m},{p:.6}", if *max { "max" } else { "half" }).unwrap();
+    }
+    std::fs::write(out.join("figure_4_5.csv"), csv).map_err(|e| e.to_string())?;
+    writeln!(md, "## 3. The 144 subject trials against measured EMG (Figure 4-5)\n").unwrap();
+    writeln!(md, "Each trial of Appendix C with the subject's own dimensions and mass and the study's Table 4-2 factors, `minmax`, right leg. Predicted channel activation (force over strength; MG and LG both against Gastrocnemius; GMED and GMAX against the three gluteus medius / maximus parts as a whole, their total force over total strength) against the measured EMG level. Data: [figure_4_5.csv](figure_4_5.csv); plot: [figure_4_5.svg](figure_4_5.svg) (measured vertical, predicted horizontal, black maximal, gray 50% trials, as the study's figure).\n").unwrap();
+    writeln!(md, "Trials solved: {} of 144{}.\n", rows.len() / 12, if failures.is_empty() { String::new() } else { format!("; without a solution: {}", failures.join("; ")) }).unwrap();
+    writeln!(md, "| channel | trials | correlation | RMS difference | mean measured | mean predicted |\n|---|---|---|---|---|---|").unwrap();
+    let mut panels = Vec::new();
+    for ch in channels::CHANNELS {
+        let pts: Vec<_> = rows.iter().filter(|r| r.3 == ch).collect();
+        let (m, p): (Vec<f64>, Vec<f64>) = pts.iter().map(|r| (r.4, r.5)).unzip();
+        let n = m.len() as f64;
+        let rms = (m.iter().zip(&p).map(|(a, b)| (a - b) * (a - b)).sum::<f64>() / n).sqrt();
+        writeln!(md, "| {ch} | {} | {:.2} | {:.3} | {:.3} | {:.3} |", m.len(), pearson(&p, &m), rms, m.iter().sum::<f64>() / n, p.iter().sum::<f64>() / n).unwrap();
+        panels.push(Panel { title: ch.to_string(), x_label: "predicted", y_label: "measured", points: pts.iter().map(|r| (r.5, r.4, r.2)).collect(), max: 1.2 });
+    }
+    writeln!(md).unwrap();
+    scatter_grid(&out.join("figure_4_5.svg"), &panels, 4, "Measured (vertical) vs predicted (horizontal) activation, 144 trials, minmax")?;
+    Ok(md)
+}
