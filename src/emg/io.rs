@@ -1,0 +1,296 @@
+//! Readers for raw recordings: C3D analog channels and CSV.
+//!
+//! Both give a [`Recording`]: labels, one sample rate, channel-major samples
+//! in SI units as recorded (EMG in volts, force in newtons).
+//!
+//! * **C3D** (read with the `c3dio` crate): analog channels only; files
+//!   without marker data are fine. Labels are `ANALOG:LABELS` with the
+//!   standard's space padding removed; the rate is `ANALOG:RATE`; values are
+//!   `(stored - ANALOG:OFFSET) * ANALOG:SCALE * ANALOG:GEN_SCALE`, for integer
+//!   and floating-point files alike. For integer files with
+//!   `ANALOG:FORMAT = UNSIGNED`, `c3dio` 0.8 reads the stored words as signed;
+//!   [`unsigned_fix`] undoes that for words at or above 32768.
+//! * **CSV**: a header row whose first column is `time_s`, then one column per
+//!   label; comma-separated; one row per sample. The sample rate is
+//!   `(n - 1) / (t_last - t_first)`, and every step must be within 1 % of the
+//!   mean step.
+
+use sha2::{Digest, Sha256};
+
+/// A recording in memory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Recording {
+    /// File name as given in the manifest (used in every message).
+    pub file: String,
+    /// Hex SHA-256 of the file's bytes (for in-memory data: of the samples,
+    /// see [`Recording::from_samples`]).
+    pub sha256: String,
+    pub sample_rate: f64,
+    pub labels: Vec<String>,
+    /// `channels[k]` holds the samples of `labels[k]`; all of one length.
+    pub channels: Vec<Vec<f64>>,
+}
+
+/// Why a file could not be read as a recording (the caller adds the file name).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ReadError {
+    C3d(String),
+    Csv { line: usize, msg: String },
+}
+
+/// Relative tolerance on the CSV time steps.
+pub const CSV_TIME_STEP_TOLERANCE: f64 = 0.01;
+
+/// Lower-case hex SHA-256.
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    let d = Sha256::digest(bytes);
+    let mut s = String::with_capacity(64);
+    for b in d.iter() {
+        s.push_str(&format!("{b:02x}"));
+    }
+    s
+}
+
+impl Recording {
+    /// A recording built in memory. Its `sha256` is taken over the samples
+    /// (channel after channel, little-endian f64), the labels and the rate.
+    pub fn from_samples(
+        file: &str,
+        sample_rate: f64,
+        labels: Vec<String>,
+        channels: Vec<Vec<f64>>,
+    ) -> Recording {
+        let mut h = Sha256::new();
+        h.update(sample_rate.to_le_bytes());
+        for (l, c) in labels.iter().zip(&channels) {
+            h.update(l.as_bytes());
+            h.update([0u8]);
+            for v in c {
+                h.update(v.to_le_bytes());
+            }
+        }
+        let d = h.finalize();
+        let sha256 = d.iter().map(|b| format!("{b:02x}")).collect();
+        Recording { file: file.to_string(), sha256, sample_rate, labels, channels }
+    }
+
+    /// Number of samples per channel.
+    pub fn len(&self) -> usize {
+        self.channels.first().map_or(0, Vec::len)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Samples of the channel with this label, if exactly one has it.
+    pub fn channel(&self, label: &str) -> Option<&[f64]> {
+        let mut it = self.labels.iter().zip(&self.channels).filter(|(l, _)| *l == label);
+        match (it.next(), it.next()) {
+            (Some((_, c)), None) => Some(c),
+            _ => None,
+        }
+    }
+}
+
+/// Correct a value that `c3dio` read from an UNSIGNED integer word as if it
+/// were signed: `v = (w_i16 - offset) * sg` where the file meant
+/// `(w_u16 - offset) * sg`. Words at or above 32768 read as negative `w_i16`;
+/// they get `65536 * sg` added.
+pub fn unsigned_fix(v: f64, sg: f64, offset: f64) -> f64 {
+    if sg == 0.0 {
+        return v;
+    }
+    let word = (v / sg + offset).round();
+    if word < 0.0 {
+        v + 65536.0 * sg
+    } else {
+        v
+    }
+}
+
+/// Parse a C3D file's analog channels.
+pub fn read_c3d_bytes(file: &str, bytes: &[u8]) -> Result<Recording, ReadError> {
+    // c3dio can panic on some malformed headers; treat that as a parse error.
+    let parsed = std::panic::catch_unwind(|| c3dio::C3d::from_bytes(bytes))
+        .map_err(|_| ReadError::C3d("malformed file (reader panicked)".into()))?
+        .map_err(|e| ReadError::C3d(format!("{e:?}")))?;
+    let a = &parsed.analog;
+    let ncols = a.analog.cols();
+    if ncols == 0 {
+        return Err(ReadError::C3d("no analog channels (ANALOG:USED is 0)".into()));
+    }
+    if a.labels.len() < ncols {
+        return Err(ReadError::C3d(format!(
+            "ANALOG:LABELS has {} entries for {ncols} channels",
+            a.labels.len()
+        )));
+    }
+    let rate = a.rate as f64;
+    if !(rate.is_finite() && rate > 0.0) {
+        return Err(ReadError::C3d(format!("ANALOG:RATE is {rate}")));
+    }
+    let mut channels: Vec<Vec<f64>> = (0..ncols).map(|c| a.analog.iter_col(c).copied().collect()).collect();
+    if let (c3dio::AnalogOffset::Unsigned(off), c3dio::DataFormat::Integer) = (&a.offset, &parsed.points.format) {
+        for (c, ch) in channels.iter_mut().enumerate() {
+            let sg = a.scales[c] as f64 * a.gen_scale as f64;
+            let o = off[c] as f64;
+            for v in ch.iter_mut() {
+                *v = unsigned_fix(*v, sg, o);
+            }
+        }
+    }
+    let labels = a.labels[..ncols].iter().map(|l| l.trim().to_string()).collect();
+    Ok(Recording {
+        file: file.to_string(),
+        sha256: sha256_hex(bytes),
+        sample_rate: rate,
+        labels,
+        channels,
+    })
+}
+
+/// Parse a CSV recording (see the module docs for the format).
+pub fn read_csv_bytes(file: &str, bytes: &[u8]) -> Result<Recording, ReadError> {
+    let err = |line: usize, msg: String| ReadError::Csv { line, msg };
+    let text = std::str::from_utf8(bytes).map_err(|e| err(0, format!("not UTF-8: {e}")))?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end_matches('\r')));
+    let (_, header) = lines.next().ok_or_else(|| err(1, "empty file".into()))?;
+    let cols: Vec<String> = header.split(',').map(|s| s.trim().to_string()).collect();
+    if cols[0] != "time_s" {
+        return Err(err(1, format!("first column is {:?}, expected \"time_s\"", cols[0])));
+    }
+    let labels: Vec<String> = cols[1..].to_vec();
+    if labels.is_empty() {
+        return Err(err(1, "no channel columns after time_s".into()));
+    }
+    for (i, l) in labels.iter().enumerate() {
+        if l.is_empty() {
+            return Err(err(1, format!("column {} has an empty label", i + 2)));
+        }
+        if labels[..i].contains(l) {
+            return Err(err(1, format!("label {l} appears twice")));
+        }
+    }
+    let mut time = Vec::new();
+    let mut line_no = Vec::new();
+    let mut channels: Vec<Vec<f64>> = vec![Vec::new(); labels.len()];
+    for (ln, line) in lines {
+        if line.trim().is_empty() {
+            continue;
+        }
+        let mut fields = line.split(',');
+        let mut parse = |name: &str| -> Result<f64, ReadError> {
+            let f = fields
+                .next()
+                .ok_or_else(|| err(ln, format!("too few fields (column {name} missing)")))?;
+            f.trim()
+                .parse::<f64>()
+                .map_err(|_| err(ln, format!("column {name}: {:?} is not a number", f.trim())))
+        };
+        time.push(parse("time_s")?);
+        line_no.push(ln);
+        for (k, l) in labels.iter().enumerate() {
+            let v = parse(l)?;
+            channels[k].push(v);
+        }
+        if fields.next().is_some() {
+            return Err(err(ln, format!("more than {} fields", labels.len() + 1)));
+        }
+    }
+    if time.len() < 2 {
+        return Err(err(2, "fewer than two samples".into()));
+    }
+    if let Some(i) = time.iter().position(|t| !t.is_finite()) {
+        return Err(err(line_no[i], "time_s is not finite".into()));
+    }
+    let n = time.len();
+    let dt = (time[n - 1] - time[0]) / (n - 1) as f64;
+    if !(dt > 0.0) {
+        return Err(err(line_no[0], "time_s does not increase".into()));
+    }
+    for i in 1..n {
+        let step = time[i] - time[i - 1];
+        if (step - dt).abs() > CSV_TIME_STEP_TOLERANCE * dt {
+            return Err(err(
+                line_no[i],
+                format!("time_s is not uniform: step {step} s where the mean step is {dt} s"),
+            ));
+        }
+    }
+    Ok(Recording {
+        file: file.to_string(),
+        sha256: sha256_hex(bytes),
+        sample_rate: 1.0 / dt,
+        labels,
+        channels,
+    })
+}
+
+/// Choose the reader by extension (`.c3d` or `.csv`, any case).
+pub fn read_recording_bytes(file: &str, bytes: &[u8]) -> Result<Recording, ReadError> {
+    let lower = file.to_ascii_lowercase();
+    if lower.ends_with(".c3d") {
+        read_c3d_bytes(file, bytes)
+    } else if lower.ends_with(".csv") {
+        read_csv_bytes(file, bytes)
+    } else {
+        Err(ReadError::C3d("unknown file type (expected .c3d or .csv)".into()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_reads_and_derives_rate() {
+        let csv = "time_s, EMG1 ,Fx\n0.000,1e-4,0\n0.001,-2e-4,1.5\n0.002,3e-4,3\n";
+        let r = read_csv_bytes("a.csv", csv.as_bytes()).unwrap();
+        assert_eq!(r.labels, vec!["EMG1", "Fx"]);
+        assert!((r.sample_rate - 1000.0).abs() < 1e-6);
+        assert_eq!(r.channel("Fx").unwrap(), &[0.0, 1.5, 3.0]);
+        assert_eq!(r.sha256, sha256_hex(csv.as_bytes()));
+        assert_eq!(r.sha256.len(), 64);
+    }
+
+    #[test]
+    fn csv_refusals() {
+        let bad = [
+            ("t,EMG1\n0,1\n1,2\n", 1),
+            ("time_s,EMG1\n0,1\n0.001,2\n0.002,3\n\n0.0035,4\n0.0045,5\n", 3),
+            ("time_s,EMG1\n0,1\n\n0.001,2\n0.002,y\n", 5),
+            ("time_s,EMG1\n0,1\n0.001,x\n", 3),
+            ("time_s,EMG1\n0,1\n0.001\n", 3),
+            ("time_s,EMG1\n0,1\n0.001,1,2\n", 3),
+            ("time_s,EMG1,EMG1\n0,1,1\n0.001,1,2\n", 1),
+            ("time_s,EMG1\n0,1\n", 2),
+        ];
+        for (text, line) in bad {
+            match read_csv_bytes("b.csv", text.as_bytes()) {
+                Err(ReadError::Csv { line: l, .. }) => assert_eq!(l, line, "{text:?}"),
+                other => panic!("{text:?}: {other:?}"),
+            }
+        }
+        // "nan" parses; the non-finite check comes later and names the channel.
+        assert!(read_csv_bytes("c.csv", b"time_s,EMG1\n0,nan\n0.001,1\n").is_ok());
+    }
+
+    #[test]
+    fn unsigned_words_above_32767_are_restored() {
+        // word 40000 read as i16 = -25536; offset 2048; scale 1e-3.
+        let sg = 1e-3;
+        let read = (-25536.0 - 2048.0) * sg;
+        let fixed = unsigned_fix(read, sg, 2048.0);
+        assert!((fixed - (40000.0 - 2048.0) * sg).abs() < 1e-9);
+        let ok = (1000.0 - 2048.0) * sg;
+        assert_eq!(unsigned_fix(ok, sg, 2048.0), ok);
+    }
+
+    #[test]
+    fn garbage_is_not_a_c3d() {
+        assert!(read_c3d_bytes("x.c3d", &[0u8; 100]).is_err());
+        assert!(read_c3d_bytes("x.c3d", &[7u8; 3000]).is_err());
+    }
+}
