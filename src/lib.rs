@@ -2,3 +2,5 @@
 //!
 //! The Delp (1990) leg as OpenSim's gait2392 implements it, scaled to a subject,
 //! with min/max muscle recruitment. SI units inside; OpenSim coordinate signs.
+
+pub mod emg;

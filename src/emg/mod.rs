@@ -1,0 +1,342 @@
+//! EMG sessions from raw recordings (C3D or CSV) with the study's processing
+//! (dissertation sections 3.2.2 to 3.2.4).
+//!
+//! Per recording:
+//! 1. checks on every mapped channel: finite samples, not flat (fewer than
+//!    [`signal::FLAT_MIN_DISTINCT`] distinct values), and for EMG channels not
+//!    clipped (a run of at least [`signal::CLIP_RUN_S`] = 5 ms, and at least 3
+//!    samples, pinned at the channel's own minimum or maximum);
+//! 2. zero-phase Butterworth band-pass 10-500 Hz: a 4th-order band-pass (a
+//!    2nd-order prototype, two second-order sections) run forward and backward
+//!    (effective 8th order, magnitude `|H|^2`), designed by bilinear transform
+//!    with pre-warping for the file's sample rate ([`filter`]). Where Nyquist
+//!    is at or below 500 Hz the upper cut-off is 0.9 x Nyquist and `notes`
+//!    says so; below 200 Hz the recording is refused;
+//! 3. centred moving RMS over 55 ms ([`signal::rms_half_width`]);
+//! 4. hold window from the force channel: middle point between the first and
+//!    last samples at or above 80 % of peak, plus and minus 0.5 s
+//!    ([`signal::detect_hold_window`]);
+//! 5. mean of each EMG envelope and of the force over that window. A force
+//!    channel whose largest excursion is negative is detected on its negation,
+//!    and `force_N` is the absolute value of its window mean.
+//!
+//! Per session: repetitions of a test averaged; each channel divided by its
+//! largest test average, so each channel's maximum is exactly 1.0. Tests are
+//! reported in the fixed order of [`TestName::all`]. Processing is
+//! all-or-nothing: any bad recording fails the whole session.
+
+pub mod filter;
+pub mod io;
+pub mod manifest;
+pub mod signal;
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+pub use io::Recording;
+pub use manifest::{ChannelRole, Manifest, Muscle, MuscleMap, RecordingEntry, TestName, ValidManifest};
+pub use signal::{Band, HoldWindow};
+
+/// Every way a session can fail. Messages name the file, and the channel
+/// (`label (name)`) where one is concerned.
+#[derive(Debug, thiserror::Error)]
+pub enum EmgError {
+    #[error("{file}: cannot read: {source}")]
+    Io {
+        file: String,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{file}: bad manifest: {msg}")]
+    Manifest { file: String, msg: String },
+    #[error("{file}: unknown test name {test:?}")]
+    UnknownTest { file: String, test: String },
+    #[error("{file}: duplicate recording of test {test} repetition {repetition} (already given by {other})")]
+    Duplicate { file: String, other: String, test: String, repetition: u32 },
+    #[error("{file}: not a readable C3D file: {msg}")]
+    C3d { file: String, msg: String },
+    #[error("{file}: CSV line {line}: {msg}")]
+    Csv { file: String, line: usize, msg: String },
+    #[error("{file}: sample rate {rate} Hz is below the 200 Hz minimum; recording refused")]
+    RateTooLow { file: String, rate: f64 },
+    #[error("{file}: channel {label} ({name}) is missing (labels in file: {available})")]
+    MissingChannel { file: String, label: String, name: String, available: String },
+    #[error("{file}: channel {label} ({name}) appears more than once")]
+    AmbiguousChannel { file: String, label: String, name: String },
+    #[error("{file}: channel {label} ({name}): non-finite sample {value} at sample {index}")]
+    NonFinite { file: String, label: String, name: String, index: usize, value: f64 },
+    #[error("{file}: channel {label} ({name}): flat signal (fewer than {} distinct sample values)", signal::FLAT_MIN_DISTINCT)]
+    Flat { file: String, label: String, name: String },
+    #[error("{file}: channel {label} ({name}): clipped: {run} consecutive samples from sample {start} at the {rail} value {value} (limit {limit})")]
+    Clipped {
+        file: String,
+        label: String,
+        name: String,
+        start: usize,
+        run: usize,
+        rail: &'static str,
+        value: f64,
+        limit: usize,
+    },
+    #[error("{file}: channel {label} ({name}): recording of {samples} samples is shorter than the {needed}-sample hold window")]
+    TooShort { file: String, label: String, name: String, samples: usize, needed: usize },
+    #[error("{file}: channel {label} ({name}): no hold phase: 80%-of-peak rise to fall is {interval_s:.3} s, shorter than the {needed_s:.3} s window")]
+    NoHold { file: String, label: String, name: String, interval_s: f64, needed_s: f64 },
+    #[error("{file}: channel {label} ({name}): no force (the trace never leaves zero)")]
+    NoForce { file: String, label: String, name: String },
+    #[error("channel {label} ({name}): zero activation in every test; cannot normalize")]
+    ZeroChannel { label: String, name: String },
+}
+
+/// One test's result: repetitions averaged, activations normalized.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrialResult {
+    pub test: TestName,
+    pub repetitions: usize,
+    /// Hold-window mean force (N), absolute value, averaged over repetitions.
+    #[serde(rename = "force_N")]
+    pub force_n: f64,
+    /// Normalized activation, 0..=1, per muscle.
+    pub activation: MuscleMap<f64>,
+}
+
+/// The test where a channel reached its session maximum.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ChannelMax {
+    pub test: TestName,
+    /// Always 1.0 (the normalized maximum).
+    pub activation: f64,
+}
+
+/// A file that went into the session.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Source {
+    pub file: String,
+    pub sha256: String,
+}
+
+/// A processed session; serializes to the JSON contract
+/// `{"trials":[...],"channel_max":{...},"sources":[...],"notes":[...]}`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ProcessedSession {
+    pub trials: Vec<TrialResult>,
+    pub channel_max: MuscleMap<ChannelMax>,
+    pub sources: Vec<Source>,
+    pub notes: Vec<String>,
+}
+
+/// What one recording yields before session averaging (un-normalized).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecordingLevels {
+    /// Hold-window mean of each RMS envelope, in the channel's units (V).
+    pub emg: MuscleMap<f64>,
+    /// Hold-window mean force, absolute value (N).
+    pub force: f64,
+    pub window: HoldWindow,
+    pub band: Band,
+}
+
+fn find<'a>(rec: &'a Recording, label: &str, role: ChannelRole) -> Result<&'a [f64], EmgError> {
+    let n = rec.labels.iter().filter(|l| *l == label).count();
+    match n {
+        0 => Err(EmgError::MissingChannel {
+            file: rec.file.clone(),
+            label: label.to_string(),
+            name: role.name().to_string(),
+            available: rec.labels.join(" "),
+        }),
+        1 => Ok(rec.channel(label).expect("one channel")),
+        _ => Err(EmgError::AmbiguousChannel {
+            file: rec.file.clone(),
+            label: label.to_string(),
+            name: role.name().to_string(),
+        }),
+    }
+}
+
+fn check_channel(rec: &Recording, label: &str, role: ChannelRole, x: &[f64]) -> Result<(), EmgError> {
+    let ctx = || (rec.file.clone(), label.to_string(), role.name().to_string());
+    if let Some((index, value)) = signal::first_non_finite(x) {
+        let (file, label, name) = ctx();
+        return Err(EmgError::NonFinite { file, label, name, index, value });
+    }
+    if signal::is_flat(x) {
+        let (file, label, name) = ctx();
+        return Err(EmgError::Flat { file, label, name });
+    }
+    if let ChannelRole::Emg(_) = role {
+        let limit = signal::clip_run_samples(rec.sample_rate);
+        if let Some(c) = signal::clipped_run(x, limit) {
+            let (file, label, name) = ctx();
+            return Err(EmgError::Clipped {
+                file,
+                label,
+                name,
+                start: c.start,
+                run: c.len,
+                rail: if c.at_max { "maximum" } else { "minimum" },
+                value: c.value,
+                limit,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Band-pass, moving RMS, and hold-window mean of one EMG channel.
+pub fn emg_level(x: &[f64], fs: f64, band: &Band, window: &HoldWindow) -> f64 {
+    let sos = filter::butterworth_bandpass(filter::EMG_PROTOTYPE_ORDER, band.lo_hz, band.hi_hz, fs)
+        .expect("band checked by emg_band");
+    let y = filter::filtfilt(&sos, x, signal::filtfilt_padlen(fs, band));
+    let env = signal::moving_rms(&y, signal::rms_half_width(fs, signal::RMS_WINDOW_S));
+    signal::window_mean(&env, window)
+}
+
+/// Check and process one recording: hold window, EMG levels, force.
+pub fn process_recording(
+    rec: &Recording,
+    emg_labels: &MuscleMap<String>,
+    force_label: &str,
+) -> Result<RecordingLevels, EmgError> {
+    let fs = rec.sample_rate;
+    let band = signal::emg_band(fs).ok_or_else(|| EmgError::RateTooLow { file: rec.file.clone(), rate: fs })?;
+    let force = find(rec, force_label, ChannelRole::Force)?;
+    let mut emg_x = Vec::with_capacity(12);
+    for (m, label) in emg_labels.iter() {
+        emg_x.push(find(rec, label, ChannelRole::Emg(m))?);
+    }
+    check_channel(rec, force_label, ChannelRole::Force, force)?;
+    for ((m, label), x) in emg_labels.iter().zip(&emg_x) {
+        check_channel(rec, label, ChannelRole::Emg(m), x)?;
+    }
+    let fctx = || (rec.file.clone(), force_label.to_string(), "force".to_string());
+    let window = signal::detect_hold_window(force, fs, signal::HOLD_HALF_WIDTH_S).map_err(|e| {
+        let (file, label, name) = fctx();
+        match e {
+            signal::HoldError::TooShort { samples, needed } => EmgError::TooShort { file, label, name, samples, needed },
+            signal::HoldError::NoHold { interval_s, needed_s } => EmgError::NoHold { file, label, name, interval_s, needed_s },
+            signal::HoldError::NoForce => EmgError::NoForce { file, label, name },
+        }
+    })?;
+    let mut levels = [0.0; 12];
+    for (l, x) in levels.iter_mut().zip(&emg_x) {
+        *l = emg_level(x, fs, &band, &window);
+    }
+    Ok(RecordingLevels {
+        emg: MuscleMap(levels),
+        force: signal::window_mean(force, &window).abs(),
+        window,
+        band,
+    })
+}
+
+/// Process recordings already in memory. `recordings[i]` is the data of
+/// `manifest.recordings[i]`; `manifest_name` is used in manifest messages.
+pub fn process_session(
+    manifest_name: &str,
+    manifest: &Manifest,
+    recordings: &[Recording],
+) -> Result<ProcessedSession, EmgError> {
+    let valid = validate(manifest_name, manifest)?;
+    if recordings.len() != valid.recordings.len() {
+        return Err(EmgError::Manifest {
+            file: manifest_name.to_string(),
+            msg: format!("{} recordings listed, {} given", valid.recordings.len(), recordings.len()),
+        });
+    }
+    let mut notes = Vec::new();
+    // Per test: sums of levels, force, count.
+    let ntests = TestName::all().count();
+    let mut sums = vec![([0.0f64; 12], 0.0f64, 0usize); ntests];
+    for (entry, rec) in valid.recordings.iter().zip(recordings) {
+        let lv = process_recording(rec, &valid.emg_labels, &valid.force_label)?;
+        if lv.band.lowered {
+            notes.push(format!(
+                "{}: sample rate {} Hz, Nyquist {} Hz is at or below 500 Hz: band-pass upper cut-off {} Hz",
+                rec.file,
+                rec.sample_rate,
+                rec.sample_rate / 2.0,
+                lv.band.hi_hz
+            ));
+        }
+        if lv.window.negative_going {
+            notes.push(format!(
+                "{}: force channel {} is negative-going; its absolute value is used",
+                rec.file, valid.force_label
+            ));
+        }
+        let s = &mut sums[entry.test.index()];
+        for (a, v) in s.0.iter_mut().zip(lv.emg.0) {
+            *a += v;
+        }
+        s.1 += lv.force;
+        s.2 += 1;
+    }
+    let present: Vec<(TestName, [f64; 12], f64, usize)> = TestName::all()
+        .filter_map(|t| {
+            let (e, f, n) = sums[t.index()];
+            (n > 0).then(|| (t, e.map(|v| v / n as f64), f / n as f64, n))
+        })
+        .collect();
+    let mut activation = vec![[0.0f64; 12]; present.len()];
+    let mut maxes = Vec::with_capacity(12);
+    for m in Muscle::ALL {
+        let col: Vec<f64> = present.iter().map(|p| p.1[m.index()]).collect();
+        let (norm, imax) = signal::normalize_by_max(&col).ok_or_else(|| EmgError::ZeroChannel {
+            label: valid.emg_labels.get(m).clone(),
+            name: m.to_string(),
+        })?;
+        for (row, v) in activation.iter_mut().zip(norm) {
+            row[m.index()] = v;
+        }
+        maxes.push(ChannelMax { test: present[imax].0, activation: 1.0 });
+    }
+    let trials = present
+        .iter()
+        .zip(activation)
+        .map(|(p, a)| TrialResult { test: p.0, repetitions: p.3, force_n: p.2, activation: MuscleMap(a) })
+        .collect();
+    Ok(ProcessedSession {
+        trials,
+        channel_max: MuscleMap(maxes.try_into().expect("twelve")),
+        sources: recordings
+            .iter()
+            .map(|r| Source { file: r.file.clone(), sha256: r.sha256.clone() })
+            .collect(),
+        notes,
+    })
+}
+
+fn validate(manifest_name: &str, manifest: &Manifest) -> Result<ValidManifest, EmgError> {
+    manifest.validate().map_err(|p| match p {
+        manifest::ManifestProblem::General(msg) => EmgError::Manifest { file: manifest_name.to_string(), msg },
+        manifest::ManifestProblem::UnknownTest { file, test } => EmgError::UnknownTest { file, test },
+        manifest::ManifestProblem::Duplicate { file, other, test, repetition } => {
+            EmgError::Duplicate { file, other, test, repetition }
+        }
+    })
+}
+
+/// Read a manifest file and every recording it lists (paths relative to the
+/// manifest's folder), then process the session. Nothing is returned unless
+/// every recording passes.
+pub fn process_manifest(path: &Path) -> Result<ProcessedSession, EmgError> {
+    let mname = path.display().to_string();
+    let text = std::fs::read(path).map_err(|source| EmgError::Io { file: mname.clone(), source })?;
+    let manifest: Manifest = serde_json::from_slice(&text)
+        .map_err(|e| EmgError::Manifest { file: mname.clone(), msg: e.to_string() })?;
+    // Names and duplicates first, before any recording is read.
+    validate(&mname, &manifest)?;
+    let dir = path.parent().unwrap_or_else(|| Path::new(""));
+    let mut recordings = Vec::with_capacity(manifest.recordings.len());
+    for r in &manifest.recordings {
+        let bytes = std::fs::read(dir.join(&r.file)).map_err(|source| EmgError::Io { file: r.file.clone(), source })?;
+        let rec = io::read_recording_bytes(&r.file, &bytes).map_err(|e| match e {
+            io::ReadError::C3d(msg) => EmgError::C3d { file: r.file.clone(), msg },
+            io::ReadError::Csv { line, msg } => EmgError::Csv { file: r.file.clone(), line, msg },
+        })?;
+        recordings.push(rec);
+    }
+    process_session(&mname, &manifest, &recordings)
+}
