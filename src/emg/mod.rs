@@ -3,9 +3,12 @@
 //!
 //! Per recording:
 //! 1. checks on every mapped channel: finite samples, not flat (fewer than
-//!    [`signal::FLAT_MIN_DISTINCT`] distinct values), and for EMG channels not
-//!    clipped (a run of at least [`signal::CLIP_RUN_S`] = 5 ms, and at least 3
-//!    samples, pinned at the channel's own minimum or maximum);
+//!    [`signal::FLAT_MIN_DISTINCT`] = 4 distinct values), and for EMG channels
+//!    not clipped: at the channel's own maximum or minimum value (a rail),
+//!    neither a run of consecutive samples lasting 5 ms (at least 3 samples)
+//!    nor, in all, 0.1 % of the samples (at least 10) ([`signal::clipped`]).
+//!    The force channel is not checked for clipping (a clean plateau would
+//!    look clipped);
 //! 2. zero-phase Butterworth band-pass 10-500 Hz: a 4th-order band-pass (a
 //!    2nd-order prototype, two second-order sections) run forward and backward
 //!    (effective 8th order, magnitude `|H|^2`), designed by bilinear transform
@@ -68,16 +71,18 @@ pub enum EmgError {
     NonFinite { file: String, label: String, name: String, index: usize, value: f64 },
     #[error("{file}: channel {label} ({name}): flat signal (fewer than {} distinct sample values)", signal::FLAT_MIN_DISTINCT)]
     Flat { file: String, label: String, name: String },
-    #[error("{file}: channel {label} ({name}): clipped: {run} consecutive samples from sample {start} at the {rail} value {value} (limit {limit})")]
+    #[error("{file}: channel {label} ({name}): clipped at its {rail} value {value}: {count} samples there, longest run {run} from sample {start} (limits: {count_limit} samples or a run of {run_limit})")]
     Clipped {
         file: String,
         label: String,
         name: String,
-        start: usize,
+        count: usize,
         run: usize,
+        start: usize,
         rail: &'static str,
         value: f64,
-        limit: usize,
+        run_limit: usize,
+        count_limit: usize,
     },
     #[error("{file}: channel {label} ({name}): recording of {samples} samples is shorter than the {needed}-sample hold window")]
     TooShort { file: String, label: String, name: String, samples: usize, needed: usize },
@@ -166,18 +171,21 @@ fn check_channel(rec: &Recording, label: &str, role: ChannelRole, x: &[f64]) -> 
         return Err(EmgError::Flat { file, label, name });
     }
     if let ChannelRole::Emg(_) = role {
-        let limit = signal::clip_run_samples(rec.sample_rate);
-        if let Some(c) = signal::clipped_run(x, limit) {
+        let run_limit = signal::clip_run_samples(rec.sample_rate);
+        let count_limit = signal::clip_count_samples(x.len());
+        if let Some(c) = signal::clipped(x, run_limit, count_limit) {
             let (file, label, name) = ctx();
             return Err(EmgError::Clipped {
                 file,
                 label,
                 name,
-                start: c.start,
+                count: c.count,
                 run: c.len,
+                start: c.start,
                 rail: if c.at_max { "maximum" } else { "minimum" },
                 value: c.value,
-                limit,
+                run_limit,
+                count_limit,
             });
         }
     }

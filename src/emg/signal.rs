@@ -21,11 +21,18 @@ pub const HOLD_THRESHOLD: f64 = 0.8;
 /// channel flat (a dead channel reads one ADC code, or flickers between two
 /// or three).
 pub const FLAT_MIN_DISTINCT: usize = 4;
-/// A run of consecutive samples at the channel's own minimum or maximum value
-/// lasting at least this long (s) marks a clipped EMG channel...
+/// An EMG channel is clipped when the samples exactly at its own maximum, or
+/// exactly at its own minimum (a rail), are either a run of consecutive
+/// samples lasting at least this long (s) ...
 pub const CLIP_RUN_S: f64 = 0.005;
-/// ... and never fewer than this many samples.
+/// ... (and never fewer than this many samples) ...
 pub const CLIP_RUN_MIN_SAMPLES: usize = 3;
+/// ... or, anywhere in the recording, at least this fraction of the samples ...
+pub const CLIP_COUNT_FRACTION: f64 = 0.001;
+/// ... and at least this many. (An unclipped signal reaches its extreme value
+/// once, or a few times when coarsely quantized; a noise-like EMG clipped by
+/// a saturating amplifier sits on the rail often but seldom for long.)
+pub const CLIP_COUNT_MIN_SAMPLES: usize = 10;
 
 /// The band-pass band used for a sample rate.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -199,27 +206,43 @@ pub fn clip_run_samples(fs: f64) -> usize {
     ((CLIP_RUN_S * fs).ceil() as usize).max(CLIP_RUN_MIN_SAMPLES)
 }
 
-/// A run of samples pinned at a rail.
+/// Minimum number of samples at one rail that counts as clipping in a
+/// recording of `n` samples.
+pub fn clip_count_samples(n: usize) -> usize {
+    ((CLIP_COUNT_FRACTION * n as f64).ceil() as usize).max(CLIP_COUNT_MIN_SAMPLES)
+}
+
+/// Samples pinned at a rail.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ClipRun {
+    /// Start of the longest run at this rail.
     pub start: usize,
+    /// Length of that run.
     pub len: usize,
+    /// Samples at this rail in the whole recording.
+    pub count: usize,
     pub value: f64,
     /// True at the maximum, false at the minimum.
     pub at_max: bool,
 }
 
-/// The longest run of consecutive samples exactly equal to the channel's
-/// maximum or minimum, if it is at least `min_run` long.
-pub fn clipped_run(x: &[f64], min_run: usize) -> Option<ClipRun> {
+/// Clipping test: the rail (maximum or minimum) whose longest run is at
+/// least `min_run`, or whose total count is at least `min_count`.
+pub fn clipped(x: &[f64], min_run: usize, min_count: usize) -> Option<ClipRun> {
+    rails(x).into_iter().find(|r| r.len >= min_run || r.count >= min_count)
+}
+
+/// For the maximum and then the minimum value: longest run and total count.
+pub fn rails(x: &[f64]) -> Vec<ClipRun> {
     if x.is_empty() {
-        return None;
+        return Vec::new();
     }
     let (mn, mx) = x
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
-    let mut best: Option<ClipRun> = None;
+    let mut out = Vec::with_capacity(2);
     for (rail, at_max) in [(mx, true), (mn, false)] {
+        let (mut best_start, mut best_len, mut count) = (0, 0, 0);
         let mut i = 0;
         while i < x.len() {
             if x[i] == rail {
@@ -227,16 +250,24 @@ pub fn clipped_run(x: &[f64], min_run: usize) -> Option<ClipRun> {
                 while i < x.len() && x[i] == rail {
                     i += 1;
                 }
-                let len = i - start;
-                if best.is_none_or(|b| len > b.len) {
-                    best = Some(ClipRun { start, len, value: rail, at_max });
+                count += i - start;
+                if i - start > best_len {
+                    best_len = i - start;
+                    best_start = start;
                 }
             } else {
                 i += 1;
             }
         }
+        out.push(ClipRun { start: best_start, len: best_len, count, value: rail, at_max });
     }
-    best.filter(|b| b.len >= min_run)
+    out
+}
+
+/// The longest run of consecutive samples exactly equal to the channel's
+/// maximum or minimum, if it is at least `min_run` long.
+pub fn clipped_run(x: &[f64], min_run: usize) -> Option<ClipRun> {
+    rails(x).into_iter().filter(|r| r.len >= min_run).max_by_key(|r| r.len)
 }
 
 #[cfg(test)]
@@ -369,5 +400,15 @@ mod tests {
         }
         let c = clipped_run(&x, 5).unwrap();
         assert_eq!((c.start, c.len, c.at_max), (60, 10, false));
+        // Many short visits to a rail: clipped by count, not by run.
+        let mut y: Vec<f64> = (0..2000).map(|i| 50.0 * (0.1234 * i as f64).sin()).collect();
+        assert_eq!(clipped(&y, 5, clip_count_samples(y.len())), None);
+        for i in (0..2000).step_by(97) {
+            y[i] = 80.0;
+        }
+        let c = clipped(&y, 5, clip_count_samples(y.len())).unwrap();
+        assert_eq!((c.count, c.len, c.at_max), (21, 1, true));
+        assert_eq!(clip_count_samples(2000), 10);
+        assert_eq!(clip_count_samples(360_000), 360);
     }
 }
