@@ -43,7 +43,10 @@ fn the_good_recording_passes() {
 fn missing_channel() {
     let mut r = good("trial_a.csv", 2);
     r.labels[4] = "EMG5_old".into();
-    let e = expect(one(r).unwrap_err(), &["trial_a.csv", "EMG5", "RF", "missing"]);
+    let e = expect(
+        one(r).unwrap_err(),
+        &["trial_a.csv", "EMG5", "RF", "missing"],
+    );
     assert!(matches!(e, EmgError::MissingChannel { .. }));
 }
 
@@ -55,8 +58,15 @@ fn flat_channel() {
     assert!(matches!(e, EmgError::Flat { .. }));
     // Two ADC codes only is still flat.
     let mut r = good("trial_b2.c3d", 3);
-    set(&mut r, "Fx", |x| x.iter_mut().enumerate().for_each(|(i, v)| *v = (i % 2) as f64 * 0.05));
-    expect(one(r).unwrap_err(), &["trial_b2.c3d", "Fx", "force", "flat"]);
+    set(&mut r, "Fx", |x| {
+        x.iter_mut()
+            .enumerate()
+            .for_each(|(i, v)| *v = (i % 2) as f64 * 0.05)
+    });
+    expect(
+        one(r).unwrap_err(),
+        &["trial_b2.c3d", "Fx", "force", "flat"],
+    );
 }
 
 #[test]
@@ -66,7 +76,10 @@ fn clipped_channel() {
         let rail = 0.3 * x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         x.iter_mut().for_each(|v| *v = v.clamp(-rail, rail));
     });
-    let e = expect(one(r).unwrap_err(), &["trial_c.csv", "EMG7", "VM", "clipped"]);
+    let e = expect(
+        one(r).unwrap_err(),
+        &["trial_c.csv", "EMG7", "VM", "clipped"],
+    );
     assert!(matches!(e, EmgError::Clipped { count, .. } if count >= 10));
 }
 
@@ -80,7 +93,10 @@ fn force_without_hold_phase() {
             *v = 900.0 * (1.0 - ((t - 4.0) / 1.0).abs()).max(0.0);
         }
     });
-    let e = expect(one(r).unwrap_err(), &["trial_d.csv", "Fx", "force", "no hold phase"]);
+    let e = expect(
+        one(r).unwrap_err(),
+        &["trial_d.csv", "Fx", "force", "no hold phase"],
+    );
     assert!(matches!(e, EmgError::NoHold { interval_s, .. } if (interval_s - 0.4).abs() < 0.01));
 }
 
@@ -91,15 +107,28 @@ fn recording_shorter_than_window() {
         c.drain(..1000); // keep 1.0-1.8 s: on the rise, not flat
         c.truncate(800);
     }
-    let e = expect(one(r).unwrap_err(), &["trial_e.csv", "Fx", "force", "shorter than the 1001-sample"]);
-    assert!(matches!(e, EmgError::TooShort { samples: 800, needed: 1001, .. }));
+    let e = expect(
+        one(r).unwrap_err(),
+        &["trial_e.csv", "Fx", "force", "shorter than the 1001-sample"],
+    );
+    assert!(matches!(
+        e,
+        EmgError::TooShort {
+            samples: 800,
+            needed: 1001,
+            ..
+        }
+    ));
 }
 
 #[test]
 fn non_finite_sample() {
     let mut r = good("trial_f.csv", 7);
     set(&mut r, "EMG2", |x| x[1234] = f64::NAN);
-    let e = expect(one(r).unwrap_err(), &["trial_f.csv", "EMG2", "LG", "non-finite", "1234"]);
+    let e = expect(
+        one(r).unwrap_err(),
+        &["trial_f.csv", "EMG2", "LG", "non-finite", "1234"],
+    );
     assert!(matches!(e, EmgError::NonFinite { index: 1234, .. }));
     let mut r = good("trial_f2.csv", 7);
     set(&mut r, "Fx", |x| x[10] = f64::INFINITY);
@@ -140,7 +169,10 @@ fn non_finite_sample_from_a_csv_file_on_disk() {
 fn sample_rate_below_200_hz() {
     let mut r = good("slow.csv", 9);
     r.sample_rate = 150.0;
-    let e = expect(one(r).unwrap_err(), &["slow.csv", "150 Hz", "below the 200 Hz"]);
+    let e = expect(
+        one(r).unwrap_err(),
+        &["slow.csv", "150 Hz", "below the 200 Hz"],
+    );
     assert!(matches!(e, EmgError::RateTooLow { .. }));
 }
 
@@ -148,7 +180,10 @@ fn sample_rate_below_200_hz() {
 fn unknown_test_name() {
     let r = good("press.csv", 10);
     let m = manifest(&[("press.csv", "leg_press", 1)]);
-    let e = expect(process_session("m.json", &m, &[r]).unwrap_err(), &["press.csv", "leg_press", "unknown test"]);
+    let e = expect(
+        process_session("m.json", &m, &[r]).unwrap_err(),
+        &["press.csv", "leg_press", "unknown test"],
+    );
     assert!(matches!(e, EmgError::UnknownTest { .. }));
 }
 
@@ -156,7 +191,10 @@ fn unknown_test_name() {
 fn duplicate_test_and_repetition() {
     let (a, b) = (good("a.csv", 11), good("b.csv", 12));
     let m = manifest(&[("a.csv", "hip_flexion", 2), ("b.csv", "hip_flexion", 2)]);
-    let e = expect(process_session("m.json", &m, &[a, b]).unwrap_err(), &["b.csv", "a.csv", "hip_flexion", "repetition 2"]);
+    let e = expect(
+        process_session("m.json", &m, &[a, b]).unwrap_err(),
+        &["b.csv", "a.csv", "hip_flexion", "repetition 2"],
+    );
     assert!(matches!(e, EmgError::Duplicate { .. }));
 }
 
@@ -166,7 +204,10 @@ fn all_or_nothing() {
     let a = good("good.csv", 13);
     let mut b = good("bad.csv", 14);
     set(&mut b, "EMG11", |x| x.iter_mut().for_each(|v| *v = 1.0));
-    let m = manifest(&[("good.csv", "knee_flexion", 1), ("bad.csv", "hip_adduction", 1)]);
+    let m = manifest(&[
+        ("good.csv", "knee_flexion", 1),
+        ("bad.csv", "hip_adduction", 1),
+    ]);
     let e = process_session("m.json", &m, &[a, b]).unwrap_err();
     expect(e, &["bad.csv", "EMG11", "GMED"]);
 }
@@ -176,7 +217,10 @@ fn unreadable_files_are_named() {
     let dir = std::env::temp_dir().join(format!("legforce-emg-r-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("junk.c3d"), vec![1u8; 2048]).unwrap();
-    let m = manifest(&[("junk.c3d", "knee_extension", 1), ("absent.csv", "knee_flexion", 1)]);
+    let m = manifest(&[
+        ("junk.c3d", "knee_extension", 1),
+        ("absent.csv", "knee_flexion", 1),
+    ]);
     std::fs::write(dir.join("m.json"), serde_json::to_string(&m).unwrap()).unwrap();
     let e = process_manifest(&dir.join("m.json")).unwrap_err();
     expect(e, &["junk.c3d", "C3D"]);

@@ -16,10 +16,23 @@ fn design() -> serde_json::Value {
 
 #[test]
 fn c3d_and_csv_agree_sample_for_sample() {
-    let c3d = read_c3d_bytes("mvc_fixture.c3d", &std::fs::read(dir().join("mvc_fixture.c3d")).unwrap()).unwrap();
-    let csv = read_csv_bytes("mvc_fixture.csv", &std::fs::read(dir().join("mvc_fixture.csv")).unwrap()).unwrap();
+    let c3d = read_c3d_bytes(
+        "mvc_fixture.c3d",
+        &std::fs::read(dir().join("mvc_fixture.c3d")).unwrap(),
+    )
+    .unwrap();
+    let csv = read_csv_bytes(
+        "mvc_fixture.csv",
+        &std::fs::read(dir().join("mvc_fixture.csv")).unwrap(),
+    )
+    .unwrap();
     let d = design();
-    let labels: Vec<String> = d["labels"].as_array().unwrap().iter().map(|v| v.as_str().unwrap().to_string()).collect();
+    let labels: Vec<String> = d["labels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap().to_string())
+        .collect();
     // Padding stripped ("Fx" is stored as "Fx   ").
     assert_eq!(c3d.labels, labels);
     assert_eq!(csv.labels, labels);
@@ -32,7 +45,11 @@ fn c3d_and_csv_agree_sample_for_sample() {
         for (i, (x, y)) in a.iter().zip(b).enumerate() {
             // The CSV holds 9 significant digits of the values the Python
             // reader got: agreement to single precision.
-            assert!((x - y).abs() <= 1e-8 * range.max(x.abs()), "{} sample {i}: {x} vs {y}", labels[k]);
+            assert!(
+                (x - y).abs() <= 1e-8 * range.max(x.abs()),
+                "{} sample {i}: {x} vs {y}",
+                labels[k]
+            );
         }
     }
     // Scale, offset and gen_scale applied: hold-phase RMS and force as designed.
@@ -42,7 +59,11 @@ fn c3d_and_csv_agree_sample_for_sample() {
         let w = &c3d.channels[k][s..e];
         let rms = (w.iter().map(|v| v * v).sum::<f64>() / w.len() as f64).sqrt();
         let want = lv.as_f64().unwrap();
-        assert!((rms / want - 1.0).abs() < 0.03, "{}: rms {rms} vs {want}", labels[k]);
+        assert!(
+            (rms / want - 1.0).abs() < 0.03,
+            "{}: rms {rms} vs {want}",
+            labels[k]
+        );
     }
     let f = &c3d.channels[12][s..e];
     let fmean = f.iter().sum::<f64>() / f.len() as f64;
@@ -51,13 +72,25 @@ fn c3d_and_csv_agree_sample_for_sample() {
 
 #[test]
 fn c3d_and_csv_process_to_the_same_result() {
-    let c3d = read_c3d_bytes("a.c3d", &std::fs::read(dir().join("mvc_fixture.c3d")).unwrap()).unwrap();
-    let csv = read_csv_bytes("a.csv", &std::fs::read(dir().join("mvc_fixture.csv")).unwrap()).unwrap();
-    let man: Manifest = serde_json::from_slice(&std::fs::read(dir().join("session_c3d.json")).unwrap()).unwrap();
+    let c3d = read_c3d_bytes(
+        "a.c3d",
+        &std::fs::read(dir().join("mvc_fixture.c3d")).unwrap(),
+    )
+    .unwrap();
+    let csv = read_csv_bytes(
+        "a.csv",
+        &std::fs::read(dir().join("mvc_fixture.csv")).unwrap(),
+    )
+    .unwrap();
+    let man: Manifest =
+        serde_json::from_slice(&std::fs::read(dir().join("session_c3d.json")).unwrap()).unwrap();
     let v = man.validate().unwrap();
     let a = process_recording(&c3d, &v.emg_labels, &v.force_label).unwrap();
     let b = process_recording(&csv, &v.emg_labels, &v.force_label).unwrap();
-    assert_eq!((a.window.rise, a.window.fall, a.window.start, a.window.end), (b.window.rise, b.window.fall, b.window.start, b.window.end));
+    assert_eq!(
+        (a.window.rise, a.window.fall, a.window.start, a.window.end),
+        (b.window.rise, b.window.fall, b.window.start, b.window.end)
+    );
     assert!(a.band.lowered && (a.band.hi_hz - 450.0).abs() < 1e-9);
     assert!((a.force - b.force).abs() < 1e-6 * a.force);
     for m in Muscle::ALL {
@@ -74,7 +107,11 @@ fn c3d_and_csv_process_to_the_same_result() {
     assert!((t1.force_n - 800.0).abs() < 1.0, "{}", t1.force_n);
     assert_eq!(t1.activation, t2.activation); // all 1.0: a single test
     assert_eq!(out_c3d.notes.len(), 1);
-    assert!(out_c3d.notes[0].starts_with("mvc_fixture.c3d:") && out_c3d.notes[0].contains("450 Hz"), "{:?}", out_c3d.notes);
+    assert!(
+        out_c3d.notes[0].starts_with("mvc_fixture.c3d:") && out_c3d.notes[0].contains("450 Hz"),
+        "{:?}",
+        out_c3d.notes
+    );
     assert_eq!(out_c3d.sources[0].file, "mvc_fixture.c3d");
     assert_ne!(out_c3d.sources[0].sha256, out_csv.sources[0].sha256);
 

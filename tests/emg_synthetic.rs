@@ -20,7 +20,15 @@ struct Designed {
     force: Vec<f64>,
 }
 
-fn build(fs: f64, seed: u64) -> (legforce::emg::Manifest, Vec<legforce::emg::Recording>, Designed, Vec<Vec<f64>>) {
+fn build(
+    fs: f64,
+    seed: u64,
+) -> (
+    legforce::emg::Manifest,
+    Vec<legforce::emg::Recording>,
+    Designed,
+    Vec<Vec<f64>>,
+) {
     let mut rng = Rng::new(seed);
     let tones: Vec<Vec<f64>> = (0..12).map(|_| tone_set(&mut rng)).collect();
     let mut entries = Vec::new();
@@ -34,7 +42,8 @@ fn build(fs: f64, seed: u64) -> (legforce::emg::Manifest, Vec<legforce::emg::Rec
         for r in 1..=*reps {
             // Repetitions differ by a few percent in activation and force.
             let k = 1.0 + 0.04 * (r as f64 - 2.0);
-            let lv: [f64; 12] = std::array::from_fn(|m| base[m] * k * (1.0 + 0.01 * m as f64 * (r as f64 - 1.0)));
+            let lv: [f64; 12] =
+                std::array::from_fn(|m| base[m] * k * (1.0 + 0.01 * m as f64 * (r as f64 - 1.0)));
             for m in 0..12 {
                 sum[m] += lv[m];
             }
@@ -46,7 +55,10 @@ fn build(fs: f64, seed: u64) -> (legforce::emg::Manifest, Vec<legforce::emg::Rec
         avg.push(sum.map(|s| s / *reps as f64));
         force.push(fsum / *reps as f64);
     }
-    let e: Vec<(&str, &str, u32)> = entries.iter().map(|(f, t, r)| (f.as_str(), t.as_str(), *r)).collect();
+    let e: Vec<(&str, &str, u32)> = entries
+        .iter()
+        .map(|(f, t, r)| (f.as_str(), t.as_str(), *r))
+        .collect();
     (manifest(&e), recs, Designed { avg, force }, tones)
 }
 
@@ -61,7 +73,12 @@ fn check_session(fs: f64, seed: u64) {
     let mut worst_raw = 0.0f64;
     for rec in &recs {
         let lv = process_recording(rec, &valid.emg_labels, &valid.force_label).unwrap();
-        assert!((lv.window.mid as f64 - mid).abs() <= 1.0, "{}: mid {} vs {mid}", rec.file, lv.window.mid);
+        assert!(
+            (lv.window.mid as f64 - mid).abs() <= 1.0,
+            "{}: mid {} vs {mid}",
+            rec.file,
+            lv.window.mid
+        );
         assert_eq!(lv.window.end - lv.window.start, 2 * h);
         // Designed levels of this recording: recompute from the file's RMS in the hold.
         for m in Muscle::ALL {
@@ -71,7 +88,11 @@ fn check_session(fs: f64, seed: u64) {
             let want = design_rms * filtered_rms(&tones[m.index()], fs);
             let got = lv.emg.get(m);
             worst_raw = worst_raw.max((got / want - 1.0).abs());
-            assert!((got / want - 1.0).abs() < 0.02, "{} {m}: {got} vs {want}", rec.file);
+            assert!(
+                (got / want - 1.0).abs() < 0.02,
+                "{} {m}: {got} vs {want}",
+                rec.file
+            );
         }
     }
 
@@ -97,17 +118,32 @@ fn check_session(fs: f64, seed: u64) {
     }
     let mut worst = 0.0f64;
     for trial in &out.trials {
-        let ti = PLAN.iter().position(|p| p.0 == trial.test.as_str()).unwrap();
+        let ti = PLAN
+            .iter()
+            .position(|p| p.0 == trial.test.as_str())
+            .unwrap();
         assert_eq!(trial.repetitions as u32, PLAN[ti].1);
-        assert!((trial.force_n - des.force[ti]).abs() < 1e-9 * des.force[ti], "{} force {}", trial.test, trial.force_n);
+        assert!(
+            (trial.force_n - des.force[ti]).abs() < 1e-9 * des.force[ti],
+            "{} force {}",
+            trial.test,
+            trial.force_n
+        );
         for m in Muscle::ALL {
             let want = des.avg[ti][m.index()] / max[m.index()];
             let got = *trial.activation.get(m);
             worst = worst.max((got - want).abs() / want);
-            assert!((got - want).abs() <= 0.02 * want, "fs {fs} {} {m}: {got} vs {want}", trial.test);
+            assert!(
+                (got - want).abs() <= 0.02 * want,
+                "fs {fs} {} {m}: {got} vs {want}",
+                trial.test
+            );
         }
     }
-    eprintln!("fs {fs}: worst normalized activation error {:.3} %", 100.0 * worst);
+    eprintln!(
+        "fs {fs}: worst normalized activation error {:.3} %",
+        100.0 * worst
+    );
     for m in Muscle::ALL {
         let cm = out.channel_max.get(m);
         assert_eq!(cm.activation, 1.0);
@@ -118,9 +154,17 @@ fn check_session(fs: f64, seed: u64) {
     }
     assert_eq!(out.sources.len(), recs.len());
     // knee_flexion pulls negative: one note per recording of it.
-    let neg = out.notes.iter().filter(|n| n.contains("negative-going")).count();
+    let neg = out
+        .notes
+        .iter()
+        .filter(|n| n.contains("negative-going"))
+        .count();
     assert_eq!(neg, 2);
-    let lowered = out.notes.iter().filter(|n| n.contains("upper cut-off 450 Hz")).count();
+    let lowered = out
+        .notes
+        .iter()
+        .filter(|n| n.contains("upper cut-off 450 Hz"))
+        .count();
     assert_eq!(lowered, if fs <= 1000.0 { recs.len() } else { 0 });
 }
 
@@ -152,7 +196,9 @@ fn output_json_contract() {
     let act = t0["activation"].as_object().unwrap();
     assert_eq!(act.len(), 12);
     assert_eq!(v["channel_max"]["MG"]["activation"], 1.0);
-    assert!(TestName::all().any(|t| t.as_str() == v["channel_max"]["GMAX"]["test"].as_str().unwrap()));
+    assert!(
+        TestName::all().any(|t| t.as_str() == v["channel_max"]["GMAX"]["test"].as_str().unwrap())
+    );
     assert_eq!(v["sources"][0]["sha256"].as_str().unwrap().len(), 64);
     assert!(v["notes"].is_array());
     // Key order in the serialized text: study order of muscles.
@@ -162,6 +208,9 @@ fn output_json_contract() {
     let back: legforce::emg::ProcessedSession = serde_json::from_str(&s).unwrap();
     assert_eq!(back, out);
     // Same input, same output.
-    assert_eq!(serde_json::to_string(&process_session("synthetic.json", &man, &recs).unwrap()).unwrap(), s);
+    assert_eq!(
+        serde_json::to_string(&process_session("synthetic.json", &man, &recs).unwrap()).unwrap(),
+        s
+    );
     let _ = MuscleMap([0.0; 12]);
 }

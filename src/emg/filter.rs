@@ -217,7 +217,11 @@ mod tests {
 
     #[test]
     fn unit_gain_at_centre_and_3db_at_cutoffs() {
-        for &(fs, lo, hi) in &[(1000.0, 10.0, 450.0), (2000.0, 10.0, 500.0), (4000.0, 10.0, 500.0)] {
+        for &(fs, lo, hi) in &[
+            (1000.0, 10.0, 450.0),
+            (2000.0, 10.0, 500.0),
+            (4000.0, 10.0, 500.0),
+        ] {
             for n in 1..=4 {
                 let sos = butterworth_bandpass(n, lo, hi, fs).unwrap();
                 assert_eq!(sos.len(), n);

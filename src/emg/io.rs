@@ -71,7 +71,13 @@ impl Recording {
         }
         let d = h.finalize();
         let sha256 = d.iter().map(|b| format!("{b:02x}")).collect();
-        Recording { file: file.to_string(), sha256, sample_rate, labels, channels }
+        Recording {
+            file: file.to_string(),
+            sha256,
+            sample_rate,
+            labels,
+            channels,
+        }
     }
 
     /// Number of samples per channel.
@@ -85,7 +91,11 @@ impl Recording {
 
     /// Samples of the channel with this label, if exactly one has it.
     pub fn channel(&self, label: &str) -> Option<&[f64]> {
-        let mut it = self.labels.iter().zip(&self.channels).filter(|(l, _)| *l == label);
+        let mut it = self
+            .labels
+            .iter()
+            .zip(&self.channels)
+            .filter(|(l, _)| *l == label);
         match (it.next(), it.next()) {
             (Some((_, c)), None) => Some(c),
             _ => None,
@@ -112,13 +122,16 @@ pub fn unsigned_fix(v: f64, sg: f64, offset: f64) -> f64 {
 /// Parse a C3D file's analog channels.
 pub fn read_c3d_bytes(file: &str, bytes: &[u8]) -> Result<Recording, ReadError> {
     // c3dio can panic on some malformed headers; treat that as a parse error.
-    let parsed = std::panic::catch_unwind(|| c3dio::C3d::from_bytes(bytes))
-        .map_err(|_| ReadError::C3d("malformed file (reader panicked)".into()))?
-        .map_err(|e| ReadError::C3d(format!("{e:?}")))?;
+    let parsed =
+        std::panic::catch_unwind(|| c3dio::C3d::from_bytes(bytes).map_err(|e| format!("{e:?}")))
+            .map_err(|_| ReadError::C3d("malformed file (reader panicked)".into()))?
+            .map_err(ReadError::C3d)?;
     let a = &parsed.analog;
     let ncols = a.analog.cols();
     if ncols == 0 {
-        return Err(ReadError::C3d("no analog channels (ANALOG:USED is 0)".into()));
+        return Err(ReadError::C3d(
+            "no analog channels (ANALOG:USED is 0)".into(),
+        ));
     }
     if a.labels.len() < ncols {
         return Err(ReadError::C3d(format!(
@@ -130,8 +143,12 @@ pub fn read_c3d_bytes(file: &str, bytes: &[u8]) -> Result<Recording, ReadError> 
     if !(rate.is_finite() && rate > 0.0) {
         return Err(ReadError::C3d(format!("ANALOG:RATE is {rate}")));
     }
-    let mut channels: Vec<Vec<f64>> = (0..ncols).map(|c| a.analog.iter_col(c).copied().collect()).collect();
-    if let (c3dio::AnalogOffset::Unsigned(off), c3dio::DataFormat::Integer) = (&a.offset, &parsed.points.format) {
+    let mut channels: Vec<Vec<f64>> = (0..ncols)
+        .map(|c| a.analog.iter_col(c).copied().collect())
+        .collect();
+    if let (c3dio::AnalogOffset::Unsigned(off), c3dio::DataFormat::Integer) =
+        (&a.offset, &parsed.points.format)
+    {
         for (c, ch) in channels.iter_mut().enumerate() {
             let sg = a.scales[c] as f64 * a.gen_scale as f64;
             let o = off[c] as f64;
@@ -140,7 +157,10 @@ pub fn read_c3d_bytes(file: &str, bytes: &[u8]) -> Result<Recording, ReadError> 
             }
         }
     }
-    let labels = a.labels[..ncols].iter().map(|l| l.trim().to_string()).collect();
+    let labels = a.labels[..ncols]
+        .iter()
+        .map(|l| l.trim().to_string())
+        .collect();
     Ok(Recording {
         file: file.to_string(),
         sha256: sha256_hex(bytes),
@@ -155,11 +175,17 @@ pub fn read_csv_bytes(file: &str, bytes: &[u8]) -> Result<Recording, ReadError> 
     let err = |line: usize, msg: String| ReadError::Csv { line, msg };
     let text = std::str::from_utf8(bytes).map_err(|e| err(0, format!("not UTF-8: {e}")))?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end_matches('\r')));
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim_end_matches('\r')));
     let (_, header) = lines.next().ok_or_else(|| err(1, "empty file".into()))?;
     let cols: Vec<String> = header.split(',').map(|s| s.trim().to_string()).collect();
     if cols[0] != "time_s" {
-        return Err(err(1, format!("first column is {:?}, expected \"time_s\"", cols[0])));
+        return Err(err(
+            1,
+            format!("first column is {:?}, expected \"time_s\"", cols[0]),
+        ));
     }
     let labels: Vec<String> = cols[1..].to_vec();
     if labels.is_empty() {
@@ -207,7 +233,7 @@ pub fn read_csv_bytes(file: &str, bytes: &[u8]) -> Result<Recording, ReadError> 
     }
     let n = time.len();
     let dt = (time[n - 1] - time[0]) / (n - 1) as f64;
-    if !(dt > 0.0) {
+    if dt.is_nan() || dt <= 0.0 {
         return Err(err(line_no[0], "time_s does not increase".into()));
     }
     for i in 1..n {
@@ -236,7 +262,9 @@ pub fn read_recording_bytes(file: &str, bytes: &[u8]) -> Result<Recording, ReadE
     } else if lower.ends_with(".csv") {
         read_csv_bytes(file, bytes)
     } else {
-        Err(ReadError::C3d("unknown file type (expected .c3d or .csv)".into()))
+        Err(ReadError::C3d(
+            "unknown file type (expected .c3d or .csv)".into(),
+        ))
     }
 }
 
@@ -259,7 +287,10 @@ mod tests {
     fn csv_refusals() {
         let bad = [
             ("t,EMG1\n0,1\n1,2\n", 1),
-            ("time_s,EMG1\n0,1\n0.001,2\n0.002,3\n\n0.0035,4\n0.0045,5\n", 3),
+            (
+                "time_s,EMG1\n0,1\n0.001,2\n0.002,3\n\n0.0035,4\n0.0045,5\n",
+                3,
+            ),
             ("time_s,EMG1\n0,1\n\n0.001,2\n0.002,y\n", 5),
             ("time_s,EMG1\n0,1\n0.001,x\n", 3),
             ("time_s,EMG1\n0,1\n0.001\n", 3),

@@ -83,7 +83,11 @@ impl fmt::Display for Muscle {
 impl FromStr for Muscle {
     type Err = ();
     fn from_str(s: &str) -> Result<Self, ()> {
-        Muscle::ALL.iter().copied().find(|m| m.as_str() == s).ok_or(())
+        Muscle::ALL
+            .iter()
+            .copied()
+            .find(|m| m.as_str() == s)
+            .ok_or(())
     }
 }
 
@@ -281,8 +285,16 @@ pub struct ValidEntry {
 pub enum ManifestProblem {
     /// Message about the manifest as a whole.
     General(String),
-    UnknownTest { file: String, test: String },
-    Duplicate { file: String, other: String, test: String, repetition: u32 },
+    UnknownTest {
+        file: String,
+        test: String,
+    },
+    Duplicate {
+        file: String,
+        other: String,
+        test: String,
+        repetition: u32,
+    },
 }
 
 impl Manifest {
@@ -346,7 +358,9 @@ impl Manifest {
         let mut recordings = Vec::with_capacity(self.recordings.len());
         for r in &self.recordings {
             if r.file.is_empty() {
-                return Err(ManifestProblem::General("a recording has an empty file name".into()));
+                return Err(ManifestProblem::General(
+                    "a recording has an empty file name".into(),
+                ));
             }
             let test: TestName = r.test.parse().map_err(|_| ManifestProblem::UnknownTest {
                 file: r.file.clone(),
@@ -412,11 +426,15 @@ mod tests {
     fn unknown_test_and_duplicate_are_named() {
         let mut m = example();
         m.recordings[1].test = "leg_press".into();
-        assert!(matches!(m.validate(), Err(ManifestProblem::UnknownTest { file, .. }) if file == "brake_max_90_1.csv"));
+        assert!(
+            matches!(m.validate(), Err(ManifestProblem::UnknownTest { file, .. }) if file == "brake_max_90_1.csv")
+        );
         let mut m = example();
         m.recordings[1].test = "knee_extension".into();
-        assert!(matches!(m.validate(), Err(ManifestProblem::Duplicate { file, other, .. })
-            if file == "brake_max_90_1.csv" && other == "mvc_knee_ext_1.c3d"));
+        assert!(
+            matches!(m.validate(), Err(ManifestProblem::Duplicate { file, other, .. })
+            if file == "brake_max_90_1.csv" && other == "mvc_knee_ext_1.c3d")
+        );
     }
 
     #[test]

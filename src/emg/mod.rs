@@ -38,7 +38,9 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 pub use io::Recording;
-pub use manifest::{ChannelRole, Manifest, Muscle, MuscleMap, RecordingEntry, TestName, ValidManifest};
+pub use manifest::{
+    ChannelRole, Manifest, Muscle, MuscleMap, RecordingEntry, TestName, ValidManifest,
+};
 pub use signal::{Band, HoldWindow};
 
 /// Every way a session can fail. Messages name the file, and the channel
@@ -56,42 +58,105 @@ pub enum EmgError {
     #[error("{file}: unknown test name {test:?}")]
     UnknownTest { file: String, test: String },
     #[error("{file}: duplicate recording of test {test} repetition {repetition} (already given by {other})")]
-    Duplicate { file: String, other: String, test: String, repetition: u32 },
+    Duplicate {
+        file: String,
+        other: String,
+        test: String,
+        repetition: u32,
+    },
     #[error("{file}: not a readable C3D file: {msg}")]
     C3d { file: String, msg: String },
     #[error("{file}: CSV line {line}: {msg}")]
-    Csv { file: String, line: usize, msg: String },
+    Csv {
+        file: String,
+        line: usize,
+        msg: String,
+    },
     #[error("{file}: sample rate {rate} Hz is below the 200 Hz minimum; recording refused")]
     RateTooLow { file: String, rate: f64 },
     #[error("{file}: channel {label} ({name}) is missing (labels in file: {available})")]
-    MissingChannel { file: String, label: String, name: String, available: String },
+    MissingChannel {
+        file: String,
+        label: String,
+        name: String,
+        available: String,
+    },
     #[error("{file}: channel {label} ({name}) appears more than once")]
-    AmbiguousChannel { file: String, label: String, name: String },
+    AmbiguousChannel {
+        file: String,
+        label: String,
+        name: String,
+    },
     #[error("{file}: channel {label} ({name}): non-finite sample {value} at sample {index}")]
-    NonFinite { file: String, label: String, name: String, index: usize, value: f64 },
-    #[error("{file}: channel {label} ({name}): flat signal (fewer than {} distinct sample values)", signal::FLAT_MIN_DISTINCT)]
-    Flat { file: String, label: String, name: String },
+    NonFinite {
+        file: String,
+        label: String,
+        name: String,
+        index: usize,
+        value: f64,
+    },
+    #[error(
+        "{file}: channel {label} ({name}): flat signal (fewer than {} distinct sample values)",
+        signal::FLAT_MIN_DISTINCT
+    )]
+    Flat {
+        file: String,
+        label: String,
+        name: String,
+    },
     #[error("{file}: channel {label} ({name}): clipped at its {rail} value {value}: {count} samples there, longest run {run} from sample {start} (limits: {count_limit} samples or a run of {run_limit})")]
     Clipped {
         file: String,
         label: String,
         name: String,
-        count: usize,
-        run: usize,
-        start: usize,
-        rail: &'static str,
+        count: u32,
+        run: u32,
+        start: u32,
+        rail: Rail,
         value: f64,
-        run_limit: usize,
-        count_limit: usize,
+        run_limit: u32,
+        count_limit: u32,
     },
     #[error("{file}: channel {label} ({name}): recording of {samples} samples is shorter than the {needed}-sample hold window")]
-    TooShort { file: String, label: String, name: String, samples: usize, needed: usize },
+    TooShort {
+        file: String,
+        label: String,
+        name: String,
+        samples: usize,
+        needed: usize,
+    },
     #[error("{file}: channel {label} ({name}): no hold phase: 80%-of-peak rise to fall is {interval_s:.3} s, shorter than the {needed_s:.3} s window")]
-    NoHold { file: String, label: String, name: String, interval_s: f64, needed_s: f64 },
+    NoHold {
+        file: String,
+        label: String,
+        name: String,
+        interval_s: f64,
+        needed_s: f64,
+    },
     #[error("{file}: channel {label} ({name}): no force (the trace never leaves zero)")]
-    NoForce { file: String, label: String, name: String },
+    NoForce {
+        file: String,
+        label: String,
+        name: String,
+    },
     #[error("channel {label} ({name}): zero activation in every test; cannot normalize")]
     ZeroChannel { label: String, name: String },
+}
+
+/// Which rail a clipped channel sits on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Rail {
+    Maximum,
+    Minimum,
+}
+
+impl std::fmt::Display for Rail {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Rail::Maximum => "maximum",
+            Rail::Minimum => "minimum",
+        })
+    }
 }
 
 /// One test's result: repetitions averaged, activations normalized.
@@ -160,11 +225,22 @@ fn find<'a>(rec: &'a Recording, label: &str, role: ChannelRole) -> Result<&'a [f
     }
 }
 
-fn check_channel(rec: &Recording, label: &str, role: ChannelRole, x: &[f64]) -> Result<(), EmgError> {
+fn check_channel(
+    rec: &Recording,
+    label: &str,
+    role: ChannelRole,
+    x: &[f64],
+) -> Result<(), EmgError> {
     let ctx = || (rec.file.clone(), label.to_string(), role.name().to_string());
     if let Some((index, value)) = signal::first_non_finite(x) {
         let (file, label, name) = ctx();
-        return Err(EmgError::NonFinite { file, label, name, index, value });
+        return Err(EmgError::NonFinite {
+            file,
+            label,
+            name,
+            index,
+            value,
+        });
     }
     if signal::is_flat(x) {
         let (file, label, name) = ctx();
@@ -179,13 +255,17 @@ fn check_channel(rec: &Recording, label: &str, role: ChannelRole, x: &[f64]) -> 
                 file,
                 label,
                 name,
-                count: c.count,
-                run: c.len,
-                start: c.start,
-                rail: if c.at_max { "maximum" } else { "minimum" },
+                count: c.count as u32,
+                run: c.len as u32,
+                start: c.start as u32,
+                rail: if c.at_max {
+                    Rail::Maximum
+                } else {
+                    Rail::Minimum
+                },
                 value: c.value,
-                run_limit,
-                count_limit,
+                run_limit: run_limit as u32,
+                count_limit: count_limit as u32,
             });
         }
     }
@@ -208,7 +288,10 @@ pub fn process_recording(
     force_label: &str,
 ) -> Result<RecordingLevels, EmgError> {
     let fs = rec.sample_rate;
-    let band = signal::emg_band(fs).ok_or_else(|| EmgError::RateTooLow { file: rec.file.clone(), rate: fs })?;
+    let band = signal::emg_band(fs).ok_or_else(|| EmgError::RateTooLow {
+        file: rec.file.clone(),
+        rate: fs,
+    })?;
     let force = find(rec, force_label, ChannelRole::Force)?;
     let mut emg_x = Vec::with_capacity(12);
     for (m, label) in emg_labels.iter() {
@@ -218,12 +301,33 @@ pub fn process_recording(
     for ((m, label), x) in emg_labels.iter().zip(&emg_x) {
         check_channel(rec, label, ChannelRole::Emg(m), x)?;
     }
-    let fctx = || (rec.file.clone(), force_label.to_string(), "force".to_string());
+    let fctx = || {
+        (
+            rec.file.clone(),
+            force_label.to_string(),
+            "force".to_string(),
+        )
+    };
     let window = signal::detect_hold_window(force, fs, signal::HOLD_HALF_WIDTH_S).map_err(|e| {
         let (file, label, name) = fctx();
         match e {
-            signal::HoldError::TooShort { samples, needed } => EmgError::TooShort { file, label, name, samples, needed },
-            signal::HoldError::NoHold { interval_s, needed_s } => EmgError::NoHold { file, label, name, interval_s, needed_s },
+            signal::HoldError::TooShort { samples, needed } => EmgError::TooShort {
+                file,
+                label,
+                name,
+                samples,
+                needed,
+            },
+            signal::HoldError::NoHold {
+                interval_s,
+                needed_s,
+            } => EmgError::NoHold {
+                file,
+                label,
+                name,
+                interval_s,
+                needed_s,
+            },
             signal::HoldError::NoForce => EmgError::NoForce { file, label, name },
         }
     })?;
@@ -250,7 +354,11 @@ pub fn process_session(
     if recordings.len() != valid.recordings.len() {
         return Err(EmgError::Manifest {
             file: manifest_name.to_string(),
-            msg: format!("{} recordings listed, {} given", valid.recordings.len(), recordings.len()),
+            msg: format!(
+                "{} recordings listed, {} given",
+                valid.recordings.len(),
+                recordings.len()
+            ),
         });
     }
     let mut notes = Vec::new();
@@ -298,19 +406,30 @@ pub fn process_session(
         for (row, v) in activation.iter_mut().zip(norm) {
             row[m.index()] = v;
         }
-        maxes.push(ChannelMax { test: present[imax].0, activation: 1.0 });
+        maxes.push(ChannelMax {
+            test: present[imax].0,
+            activation: 1.0,
+        });
     }
     let trials = present
         .iter()
         .zip(activation)
-        .map(|(p, a)| TrialResult { test: p.0, repetitions: p.3, force_n: p.2, activation: MuscleMap(a) })
+        .map(|(p, a)| TrialResult {
+            test: p.0,
+            repetitions: p.3,
+            force_n: p.2,
+            activation: MuscleMap(a),
+        })
         .collect();
     Ok(ProcessedSession {
         trials,
         channel_max: MuscleMap(maxes.try_into().expect("twelve")),
         sources: recordings
             .iter()
-            .map(|r| Source { file: r.file.clone(), sha256: r.sha256.clone() })
+            .map(|r| Source {
+                file: r.file.clone(),
+                sha256: r.sha256.clone(),
+            })
             .collect(),
         notes,
     })
@@ -318,11 +437,24 @@ pub fn process_session(
 
 fn validate(manifest_name: &str, manifest: &Manifest) -> Result<ValidManifest, EmgError> {
     manifest.validate().map_err(|p| match p {
-        manifest::ManifestProblem::General(msg) => EmgError::Manifest { file: manifest_name.to_string(), msg },
-        manifest::ManifestProblem::UnknownTest { file, test } => EmgError::UnknownTest { file, test },
-        manifest::ManifestProblem::Duplicate { file, other, test, repetition } => {
-            EmgError::Duplicate { file, other, test, repetition }
+        manifest::ManifestProblem::General(msg) => EmgError::Manifest {
+            file: manifest_name.to_string(),
+            msg,
+        },
+        manifest::ManifestProblem::UnknownTest { file, test } => {
+            EmgError::UnknownTest { file, test }
         }
+        manifest::ManifestProblem::Duplicate {
+            file,
+            other,
+            test,
+            repetition,
+        } => EmgError::Duplicate {
+            file,
+            other,
+            test,
+            repetition,
+        },
     })
 }
 
@@ -331,20 +463,47 @@ fn validate(manifest_name: &str, manifest: &Manifest) -> Result<ValidManifest, E
 /// every recording passes.
 pub fn process_manifest(path: &Path) -> Result<ProcessedSession, EmgError> {
     let mname = path.display().to_string();
-    let text = std::fs::read(path).map_err(|source| EmgError::Io { file: mname.clone(), source })?;
-    let manifest: Manifest = serde_json::from_slice(&text)
-        .map_err(|e| EmgError::Manifest { file: mname.clone(), msg: e.to_string() })?;
+    let text = std::fs::read(path).map_err(|source| EmgError::Io {
+        file: mname.clone(),
+        source,
+    })?;
+    let manifest: Manifest = serde_json::from_slice(&text).map_err(|e| EmgError::Manifest {
+        file: mname.clone(),
+        msg: e.to_string(),
+    })?;
     // Names and duplicates first, before any recording is read.
     validate(&mname, &manifest)?;
     let dir = path.parent().unwrap_or_else(|| Path::new(""));
     let mut recordings = Vec::with_capacity(manifest.recordings.len());
     for r in &manifest.recordings {
-        let bytes = std::fs::read(dir.join(&r.file)).map_err(|source| EmgError::Io { file: r.file.clone(), source })?;
+        let bytes = std::fs::read(dir.join(&r.file)).map_err(|source| EmgError::Io {
+            file: r.file.clone(),
+            source,
+        })?;
         let rec = io::read_recording_bytes(&r.file, &bytes).map_err(|e| match e {
-            io::ReadError::C3d(msg) => EmgError::C3d { file: r.file.clone(), msg },
-            io::ReadError::Csv { line, msg } => EmgError::Csv { file: r.file.clone(), line, msg },
+            io::ReadError::C3d(msg) => EmgError::C3d {
+                file: r.file.clone(),
+                msg,
+            },
+            io::ReadError::Csv { line, msg } => EmgError::Csv {
+                file: r.file.clone(),
+                line,
+                msg,
+            },
         })?;
         recordings.push(rec);
     }
     process_session(&mname, &manifest, &recordings)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn error_is_small_enough_for_clippy() {
+        assert!(
+            std::mem::size_of::<super::EmgError>() <= 128,
+            "{}",
+            std::mem::size_of::<super::EmgError>()
+        );
+    }
 }

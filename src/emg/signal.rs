@@ -51,9 +51,17 @@ pub fn emg_band(fs: f64) -> Option<Band> {
     }
     let nyq = fs / 2.0;
     if nyq <= BAND_HI_HZ {
-        Some(Band { lo_hz: BAND_LO_HZ, hi_hz: NYQUIST_FRACTION * nyq, lowered: true })
+        Some(Band {
+            lo_hz: BAND_LO_HZ,
+            hi_hz: NYQUIST_FRACTION * nyq,
+            lowered: true,
+        })
     } else {
-        Some(Band { lo_hz: BAND_LO_HZ, hi_hz: BAND_HI_HZ, lowered: false })
+        Some(Band {
+            lo_hz: BAND_LO_HZ,
+            hi_hz: BAND_HI_HZ,
+            lowered: false,
+        })
     }
 }
 
@@ -125,24 +133,39 @@ pub enum HoldError {
 /// `half_width_s` (rounded to whole samples `h`; the window has `2h + 1`
 /// samples). A trace whose largest excursion is negative is negated first.
 /// Values are taken as recorded (no baseline removal).
-pub fn detect_hold_window(force: &[f64], fs: f64, half_width_s: f64) -> Result<HoldWindow, HoldError> {
+pub fn detect_hold_window(
+    force: &[f64],
+    fs: f64,
+    half_width_s: f64,
+) -> Result<HoldWindow, HoldError> {
     let h = (half_width_s * fs).round() as usize;
     let needed = 2 * h + 1;
     if force.len() < needed {
-        return Err(HoldError::TooShort { samples: force.len(), needed });
+        return Err(HoldError::TooShort {
+            samples: force.len(),
+            needed,
+        });
     }
     let (mn, mx) = force
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
     let negative_going = -mn > mx;
     let sign = if negative_going { -1.0 } else { 1.0 };
     let peak = sign * if negative_going { mn } else { mx };
-    if !(peak > 0.0) {
+    if peak.is_nan() || peak <= 0.0 {
         return Err(HoldError::NoForce);
     }
     let thr = HOLD_THRESHOLD * peak;
-    let rise = force.iter().position(|&v| sign * v >= thr).expect("peak is above threshold");
-    let fall = force.iter().rposition(|&v| sign * v >= thr).expect("peak is above threshold");
+    let rise = force
+        .iter()
+        .position(|&v| sign * v >= thr)
+        .expect("peak is above threshold");
+    let fall = force
+        .iter()
+        .rposition(|&v| sign * v >= thr)
+        .expect("peak is above threshold");
     if fall - rise < 2 * h {
         return Err(HoldError::NoHold {
             interval_s: (fall - rise) as f64 / fs,
@@ -150,7 +173,15 @@ pub fn detect_hold_window(force: &[f64], fs: f64, half_width_s: f64) -> Result<H
         });
     }
     let mid = (rise + fall) / 2;
-    Ok(HoldWindow { rise, fall, mid, start: mid - h, end: mid + h, negative_going, peak })
+    Ok(HoldWindow {
+        rise,
+        fall,
+        mid,
+        start: mid - h,
+        end: mid + h,
+        negative_going,
+        peak,
+    })
 }
 
 /// Mean of `x[w.start..=w.end]`.
@@ -177,7 +208,12 @@ pub fn normalize_by_max(v: &[f64]) -> Option<(Vec<f64>, usize)> {
     if !(max > 0.0 && max.is_finite()) {
         return None;
     }
-    Some((v.iter().map(|x| if *x == max { 1.0 } else { x / max }).collect(), imax))
+    Some((
+        v.iter()
+            .map(|x| if *x == max { 1.0 } else { x / max })
+            .collect(),
+        imax,
+    ))
 }
 
 /// First non-finite sample: `(index, value)`.
@@ -229,7 +265,9 @@ pub struct ClipRun {
 /// Clipping test: the rail (maximum or minimum) whose longest run is at
 /// least `min_run`, or whose total count is at least `min_count`.
 pub fn clipped(x: &[f64], min_run: usize, min_count: usize) -> Option<ClipRun> {
-    rails(x).into_iter().find(|r| r.len >= min_run || r.count >= min_count)
+    rails(x)
+        .into_iter()
+        .find(|r| r.len >= min_run || r.count >= min_count)
 }
 
 /// For the maximum and then the minimum value: longest run and total count.
@@ -239,7 +277,9 @@ pub fn rails(x: &[f64]) -> Vec<ClipRun> {
     }
     let (mn, mx) = x
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
     let mut out = Vec::with_capacity(2);
     for (rail, at_max) in [(mx, true), (mn, false)] {
         let (mut best_start, mut best_len, mut count) = (0, 0, 0);
@@ -259,7 +299,13 @@ pub fn rails(x: &[f64]) -> Vec<ClipRun> {
                 i += 1;
             }
         }
-        out.push(ClipRun { start: best_start, len: best_len, count, value: rail, at_max });
+        out.push(ClipRun {
+            start: best_start,
+            len: best_len,
+            count,
+            value: rail,
+            at_max,
+        });
     }
     out
 }
@@ -267,7 +313,10 @@ pub fn rails(x: &[f64]) -> Vec<ClipRun> {
 /// The longest run of consecutive samples exactly equal to the channel's
 /// maximum or minimum, if it is at least `min_run` long.
 pub fn clipped_run(x: &[f64], min_run: usize) -> Option<ClipRun> {
-    rails(x).into_iter().filter(|r| r.len >= min_run).max_by_key(|r| r.len)
+    rails(x)
+        .into_iter()
+        .filter(|r| r.len >= min_run)
+        .max_by_key(|r| r.len)
 }
 
 #[cfg(test)]
@@ -276,7 +325,14 @@ mod tests {
 
     #[test]
     fn band_choice() {
-        assert_eq!(emg_band(2000.0), Some(Band { lo_hz: 10.0, hi_hz: 500.0, lowered: false }));
+        assert_eq!(
+            emg_band(2000.0),
+            Some(Band {
+                lo_hz: 10.0,
+                hi_hz: 500.0,
+                lowered: false
+            })
+        );
         let b = emg_band(1000.0).unwrap();
         assert!(b.lowered && (b.hi_hz - 450.0).abs() < 1e-12);
         let b = emg_band(1001.0).unwrap();
@@ -342,7 +398,11 @@ mod tests {
             let rise = t[0] + 0.8 * (t[1] - t[0]);
             let fall = t[2] + 0.2 * (t[3] - t[2]);
             let mid = 0.5 * (rise + fall) * fs;
-            assert!((w.mid as f64 - mid).abs() <= 1.0, "fs {fs}: {} vs {mid}", w.mid);
+            assert!(
+                (w.mid as f64 - mid).abs() <= 1.0,
+                "fs {fs}: {} vs {mid}",
+                w.mid
+            );
             let h = (0.5 * fs).round() as usize;
             assert_eq!((w.start, w.end), (w.mid - h, w.mid + h));
             assert!(!w.negative_going);
@@ -359,12 +419,21 @@ mod tests {
         let fs = 1000.0;
         // Peak with only 0.6 s above 80 %.
         let f = trapezoid(fs, [1.0, 2.0, 2.4, 3.4], 5.0, 500.0);
-        assert!(matches!(detect_hold_window(&f, fs, 0.5), Err(HoldError::NoHold { .. })));
+        assert!(matches!(
+            detect_hold_window(&f, fs, 0.5),
+            Err(HoldError::NoHold { .. })
+        ));
         assert!(matches!(
             detect_hold_window(&f[..900], fs, 0.5),
-            Err(HoldError::TooShort { samples: 900, needed: 1001 })
+            Err(HoldError::TooShort {
+                samples: 900,
+                needed: 1001
+            })
         ));
-        assert_eq!(detect_hold_window(&vec![0.0; 2000], fs, 0.5), Err(HoldError::NoForce));
+        assert_eq!(
+            detect_hold_window(&vec![0.0; 2000], fs, 0.5),
+            Err(HoldError::NoForce)
+        );
     }
 
     #[test]
@@ -401,7 +470,9 @@ mod tests {
         let c = clipped_run(&x, 5).unwrap();
         assert_eq!((c.start, c.len, c.at_max), (60, 10, false));
         // Many short visits to a rail: clipped by count, not by run.
-        let mut y: Vec<f64> = (0..2000).map(|i| 50.0 * (0.1234 * i as f64).sin()).collect();
+        let mut y: Vec<f64> = (0..2000)
+            .map(|i| 50.0 * (0.1234 * i as f64).sin())
+            .collect();
         assert_eq!(clipped(&y, 5, clip_count_samples(y.len())), None);
         for i in (0..2000).step_by(97) {
             y[i] = 80.0;

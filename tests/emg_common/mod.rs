@@ -29,7 +29,8 @@ impl Rng {
 }
 
 pub const LABELS: [&str; 13] = [
-    "EMG1", "EMG2", "EMG3", "EMG4", "EMG5", "EMG6", "EMG7", "EMG8", "EMG9", "EMG10", "EMG11", "EMG12", "Fx",
+    "EMG1", "EMG2", "EMG3", "EMG4", "EMG5", "EMG6", "EMG7", "EMG8", "EMG9", "EMG10", "EMG11",
+    "EMG12", "Fx",
 ];
 
 /// Trial timing (s): rest, 2 s rise, 3 s hold, 2 s fall, rest (the study's
@@ -55,13 +56,18 @@ pub fn shape(t: f64, tt: [f64; 4]) -> f64 {
 /// with +-2 Hz jitter (50-290 Hz; no two closer than 8.5 Hz, so beats average
 /// out over the 1 s window).
 pub fn tone_set(rng: &mut Rng) -> Vec<f64> {
-    (0..TONES).map(|k| 50.0 + 12.5 * k as f64 + rng.range(-2.0, 2.0)).collect()
+    (0..TONES)
+        .map(|k| 50.0 + 12.5 * k as f64 + rng.range(-2.0, 2.0))
+        .collect()
 }
 
 /// Band-limited noise of unit RMS: equal-amplitude tones with random phases.
 pub fn carrier(rng: &mut Rng, freqs: &[f64], fs: f64, n: usize) -> Vec<f64> {
     let a = (2.0 / freqs.len() as f64).sqrt();
-    let ph: Vec<f64> = freqs.iter().map(|_| rng.range(0.0, std::f64::consts::TAU)).collect();
+    let ph: Vec<f64> = freqs
+        .iter()
+        .map(|_| rng.range(0.0, std::f64::consts::TAU))
+        .collect();
     (0..n)
         .map(|i| {
             let t = i as f64 / fs;
@@ -78,8 +84,12 @@ pub fn carrier(rng: &mut Rng, freqs: &[f64], fs: f64, n: usize) -> Vec<f64> {
 /// each tone scaled by the zero-phase filter gain at its frequency.
 pub fn filtered_rms(freqs: &[f64], fs: f64) -> f64 {
     let band = signal::emg_band(fs).unwrap();
-    let sos = filter::butterworth_bandpass(filter::EMG_PROTOTYPE_ORDER, band.lo_hz, band.hi_hz, fs).unwrap();
-    let p: f64 = freqs.iter().map(|f| filter::zero_phase_gain(&sos, *f, fs).powi(2)).sum::<f64>();
+    let sos = filter::butterworth_bandpass(filter::EMG_PROTOTYPE_ORDER, band.lo_hz, band.hi_hz, fs)
+        .unwrap();
+    let p: f64 = freqs
+        .iter()
+        .map(|f| filter::zero_phase_gain(&sos, *f, fs).powi(2))
+        .sum::<f64>();
     (p / freqs.len() as f64).sqrt()
 }
 
@@ -107,7 +117,12 @@ pub fn recording(
         );
     }
     channels.push(sh.iter().map(|s| peak * s).collect());
-    Recording::from_samples(file, fs, LABELS.iter().map(|s| s.to_string()).collect(), channels)
+    Recording::from_samples(
+        file,
+        fs,
+        LABELS.iter().map(|s| s.to_string()).collect(),
+        channels,
+    )
 }
 
 /// Designed middle sample of the hold window for the trapezoid `T`.
@@ -118,8 +133,14 @@ pub fn designed_mid(fs: f64) -> f64 {
 }
 
 pub fn channels_map() -> BTreeMap<String, String> {
-    let names = ["MG", "LG", "SOL", "TA", "RF", "VL", "VM", "AL", "BFLH", "BFSH", "GMED", "GMAX", "force"];
-    LABELS.iter().zip(names).map(|(l, n)| (l.to_string(), n.to_string())).collect()
+    let names = [
+        "MG", "LG", "SOL", "TA", "RF", "VL", "VM", "AL", "BFLH", "BFSH", "GMED", "GMAX", "force",
+    ];
+    LABELS
+        .iter()
+        .zip(names)
+        .map(|(l, n)| (l.to_string(), n.to_string()))
+        .collect()
 }
 
 pub fn manifest(entries: &[(&str, &str, u32)]) -> Manifest {
@@ -128,7 +149,11 @@ pub fn manifest(entries: &[(&str, &str, u32)]) -> Manifest {
         channels: channels_map(),
         recordings: entries
             .iter()
-            .map(|(f, t, r)| RecordingEntry { file: f.to_string(), test: t.to_string(), repetition: *r })
+            .map(|(f, t, r)| RecordingEntry {
+                file: f.to_string(),
+                test: t.to_string(),
+                repetition: *r,
+            })
             .collect(),
     }
 }
