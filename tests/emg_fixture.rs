@@ -35,6 +35,9 @@ fn c3d_and_csv_agree_sample_for_sample() {
         .collect();
     // Padding stripped ("Fx" is stored as "Fx   ").
     assert_eq!(c3d.labels, labels);
+    let mut units = vec!["V"; 12];
+    units.push("N");
+    assert_eq!(c3d.units, units);
     assert_eq!(csv.labels, labels);
     assert_eq!(c3d.sample_rate, 1000.0);
     assert!((csv.sample_rate - 1000.0).abs() < 1e-9);

@@ -29,6 +29,10 @@ pub struct Recording {
     pub labels: Vec<String>,
     /// `channels[k]` holds the samples of `labels[k]`; all of one length.
     pub channels: Vec<Vec<f64>>,
+    /// Units per channel where the file states them (C3D `ANALOG:UNITS`,
+    /// padding removed); empty for CSV and in-memory data. Not converted:
+    /// only reported in `notes` when the force channel is not in N.
+    pub units: Vec<String>,
 }
 
 /// Why a file could not be read as a recording (the caller adds the file name).
@@ -77,6 +81,7 @@ impl Recording {
             sample_rate,
             labels,
             channels,
+            units: Vec::new(),
         }
     }
 
@@ -161,12 +166,21 @@ pub fn read_c3d_bytes(file: &str, bytes: &[u8]) -> Result<Recording, ReadError> 
         .iter()
         .map(|l| l.trim().to_string())
         .collect();
+    let units = if a.units.len() >= ncols {
+        a.units[..ncols]
+            .iter()
+            .map(|u| u.trim().to_string())
+            .collect()
+    } else {
+        Vec::new()
+    };
     Ok(Recording {
         file: file.to_string(),
         sha256: sha256_hex(bytes),
         sample_rate: rate,
         labels,
         channels,
+        units,
     })
 }
 
@@ -251,6 +265,7 @@ pub fn read_csv_bytes(file: &str, bytes: &[u8]) -> Result<Recording, ReadError> 
         sample_rate: 1.0 / dt,
         labels,
         channels,
+        units: Vec::new(),
     })
 }
 

@@ -92,7 +92,7 @@ impl FromStr for Muscle {
 }
 
 /// The study's tests: six MVC tests, then the twelve braking/bracing conditions.
-/// [`TestName::ALL`] is the fixed output order.
+/// [`TestName::all`] gives the fixed output order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct TestName(u8);
 

@@ -371,9 +371,9 @@ pub fn process_session(
             notes.push(format!(
                 "{}: sample rate {} Hz, Nyquist {} Hz is at or below 500 Hz: band-pass upper cut-off {} Hz",
                 rec.file,
-                rec.sample_rate,
-                rec.sample_rate / 2.0,
-                lv.band.hi_hz
+                hz(rec.sample_rate),
+                hz(rec.sample_rate / 2.0),
+                hz(lv.band.hi_hz)
             ));
         }
         if lv.window.negative_going {
@@ -381,6 +381,14 @@ pub fn process_session(
                 "{}: force channel {} is negative-going; its absolute value is used",
                 rec.file, valid.force_label
             ));
+        }
+        if let Some(k) = rec.labels.iter().position(|l| *l == valid.force_label) {
+            if let Some(u) = rec.units.get(k).filter(|u| !u.is_empty() && *u != "N") {
+                notes.push(format!(
+                    "{}: force channel {} is in {u:?}, not N; force_N is in the file's unit",
+                    rec.file, valid.force_label
+                ));
+            }
         }
         let s = &mut sums[entry.test.index()];
         for (a, v) in s.0.iter_mut().zip(lv.emg.0) {
@@ -433,6 +441,11 @@ pub fn process_session(
             .collect(),
         notes,
     })
+}
+
+/// A frequency for a note: at most three decimals, no trailing zeros.
+fn hz(x: f64) -> f64 {
+    (x * 1000.0).round() / 1000.0
 }
 
 fn validate(manifest_name: &str, manifest: &Manifest) -> Result<ValidManifest, EmgError> {
