@@ -4,6 +4,7 @@
 //! with min/max muscle recruitment. SI units inside; OpenSim coordinate signs.
 
 pub mod cli;
+pub mod emg;
 pub mod geometry;
 pub mod input;
 pub mod model;
