@@ -1,7 +1,8 @@
 //! Lexicographic min/max (AnyBody's equal-activation groups).
 //!
-//! Stage k solves the level LP of `minmax.rs` over the muscles not yet held, with the
-//! held muscles capped at their level (`a_i <= level (1 + level_rel_tol) + level_abs_tol`).
+//! Stage k solves the level LP of `minmax.rs` over the muscles not yet held. Each
+//! earlier stage's muscles form a group held by `a_i <= level_g (1 + level_rel_tol) +
+//! level_abs_tol`.
 //! The muscles that are at the new level `beta_k` in *every* optimal solution are then
 //! held at it. They are found from the interior-point pair of each `a_i <= beta` row:
 //! Clarabel converges to a strictly complementary pair (slack and dual not both
@@ -11,31 +12,33 @@
 //! between a verification LP (`min a_i` over the optimal set) decides: at the level
 //! iff that minimum is `>= beta (1 - verify_rel_tol)`. If no muscle qualifies (numerical
 //! corner), the one with the largest dual is held, so each stage holds at least one.
-//! A zero level holds every remaining muscle. At most n level stages, then the
-//! min-norm SOC stage of `minmax.rs` with every muscle capped at its level.
+//! A level at or below `max(level_abs_tol, lex_floor_rel * level_1)` holds every
+//! remaining muscle (tiny levels are not split further). A later level LP reported infeasible
+//! (held caps a hair too tight for the interior point) is retried once with the held
+//! caps relaxed 100x (except the first group's, which sets the reported maximum); if a later level LP still fails, splitting stops there and the
+//! remaining muscles are held under the last level (visible in `stages`/`levels`). At most n level stages, then the min-norm SOC stage of
+//! `minmax.rs` over the groups. The lexicographic point is unique, so that stage only
+//! refines it: if it fails, the last level LP's point is kept (status still Solved,
+//! subject to the residual check). The group structure is not polished (`polished`
+//! is false).
 
 use super::conic::{ConicModel, Outcome};
-use super::minmax::{activations_of, cap, failed_status, level_lp, min_norm};
-use super::polish::polish;
+use super::minmax::{activations_of, add_groups, cap, failed_status, level_lp, min_norm};
 use super::problem::RecruitmentProblem;
 use super::scaling::Scaled;
 use super::settings::RecruitSettings;
-use super::solution::{RecruitStatus, Run};
+use super::solution::{RecruitStatus, Run, StageInfo};
 
-fn caps(sc: &Scaled, level: &[Option<f64>], settings: &RecruitSettings) -> Vec<f64> {
-    (0..sc.n)
-        .map(|i| match level[i] {
-            Some(l) => sc.upper[i].min(cap(l, settings)),
-            None => sc.upper[i],
-        })
-        .collect()
+fn capped(groups: &[(Vec<usize>, f64)], settings: &RecruitSettings) -> Vec<(Vec<usize>, f64)> {
+    groups.iter().map(|(m, l)| (m.clone(), cap(*l, settings))).collect()
 }
 
-/// Least activation of muscle `i` over the feasible set with caps `ub`.
-fn least_activation(sc: &Scaled, ub: &[f64], i: usize, settings: &RecruitSettings) -> (Option<f64>, super::solution::StageInfo) {
+/// Least activation of muscle `i` over the feasible set with caps `ub` and groups.
+fn least_activation(sc: &Scaled, ub: &[f64], groups: &[(Vec<usize>, f64)], i: usize, settings: &RecruitSettings) -> (Option<f64>, StageInfo) {
     let mut model = ConicModel::new(sc.n);
     model.cost(i, 1.0);
     model.feasibility(sc, ub);
+    add_groups(&mut model, groups);
     let out = model.solve(settings, "lex-verify");
     let v = if out.outcome() == Outcome::Solved { Some(out.x[i]) } else { None };
     (v, out.info)
@@ -43,18 +46,41 @@ fn least_activation(sc: &Scaled, ub: &[f64], i: usize, settings: &RecruitSetting
 
 pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings) -> Run {
     let n = sc.n;
-    let mut level: Vec<Option<f64>> = vec![None; n];
+    let mut held = vec![false; n];
+    let mut groups: Vec<(Vec<usize>, f64)> = Vec::new();
     let mut levels = Vec::new();
     let mut stages = Vec::new();
     let mut last: Option<Vec<f64>> = None;
     for stage in 0..n {
-        let free: Vec<bool> = level.iter().map(|l| l.is_none()).collect();
+        let free: Vec<bool> = held.iter().map(|h| !h).collect();
         if !free.iter().any(|&f| f) {
             break;
         }
-        let ub = caps(sc, &level, settings);
-        let (model, out, rows) = level_lp(sc, &ub, &free, settings, &format!("lex-level-{}", stage + 1));
+        let name = format!("lex-level-{}", stage + 1);
+        let mut gcaps = capped(&groups, settings);
+        let (mut model, mut out, mut rows) = level_lp(sc, &sc.upper, &gcaps, &free, settings, &name);
         stages.push(out.info.clone());
+        if stage > 0 && out.outcome() == Outcome::Infeasible {
+            // the held levels came out a hair too tight for the interior point: relax them 100x once
+            let wider = RecruitSettings {
+                level_rel_tol: 100.0 * settings.level_rel_tol,
+                level_abs_tol: 100.0 * settings.level_abs_tol,
+                ..settings.clone()
+            };
+            // (the first group keeps its cap: it sets the reported maximum)
+            gcaps = capped(&groups, &wider);
+            gcaps[0].1 = cap(groups[0].1, settings);
+            (model, out, rows) = level_lp(sc, &sc.upper, &gcaps, &free, settings, &format!("{name}-relaxed"));
+            stages.push(out.info.clone());
+        }
+        if stage > 0 && out.outcome() != Outcome::Solved {
+            // a deeper level failed numerically: stop splitting; the remaining muscles
+            // go to the min-norm stage under the last level's cap (they were below it)
+            let rest: Vec<usize> = (0..n).filter(|&i| free[i]).collect();
+            let last_level = *levels.last().expect("stage > 0 has a level");
+            groups.push((rest, last_level));
+            break;
+        }
         if out.outcome() != Outcome::Solved {
             let status = match failed_status(p, &model, &out) {
                 RecruitStatus::Infeasible { reason } if stage > 0 => RecruitStatus::NumericalError {
@@ -68,73 +94,56 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
         let beta = out.x[n].max(0.0);
         last = activations_of(&out, n);
         levels.push(beta);
-        if beta <= settings.level_abs_tol {
+        let mut tight = Vec::new();
+        if beta <= settings.level_abs_tol.max(settings.lex_floor_rel * levels[0]) {
+            tight = (0..n).filter(|&i| free[i]).collect();
+        } else {
+            let mut borderline = Vec::new();
+            let mut best: Option<(usize, f64)> = None;
             for i in 0..n {
-                if free[i] {
-                    level[i] = Some(beta);
+                let Some(r) = rows[i] else { continue };
+                let slack = (out.s[r] / beta).max(1e-300);
+                let dual = out.z[r];
+                if best.map_or(true, |(_, z)| dual > z) {
+                    best = Some((i, dual));
+                }
+                let ratio = dual / slack;
+                if ratio >= settings.tight_ratio {
+                    tight.push(i);
+                } else if ratio > 1.0 / settings.tight_ratio {
+                    borderline.push((i, ratio));
                 }
             }
-            break;
-        }
-        let mut tight = Vec::new();
-        let mut borderline = Vec::new();
-        let mut best: Option<(usize, f64)> = None;
-        for i in 0..n {
-            let Some(r) = rows[i] else { continue };
-            let slack = (out.s[r] / beta).max(1e-300);
-            let dual = out.z[r];
-            if best.map_or(true, |(_, z)| dual > z) {
-                best = Some((i, dual));
+            if !borderline.is_empty() {
+                let c = cap(beta, settings);
+                let ub_opt: Vec<f64> = (0..n).map(|i| if free[i] { sc.upper[i].min(c) } else { sc.upper[i] }).collect();
+                for (i, ratio) in borderline {
+                    let (least, info) = least_activation(sc, &ub_opt, &gcaps, i, settings);
+                    stages.push(info);
+                    let at_level = match least {
+                        Some(v) => v >= beta * (1.0 - settings.verify_rel_tol) - settings.level_abs_tol,
+                        None => ratio >= 1.0,
+                    };
+                    if at_level {
+                        tight.push(i);
+                    }
+                }
             }
-            let ratio = dual / slack;
-            if ratio >= settings.tight_ratio {
-                tight.push(i);
-            } else if ratio > 1.0 / settings.tight_ratio {
-                borderline.push((i, ratio));
-            }
-        }
-        if !borderline.is_empty() {
-            let c = cap(beta, settings);
-            let ub_opt: Vec<f64> = (0..n).map(|i| if free[i] { sc.upper[i].min(c) } else { ub[i] }).collect();
-            for (i, ratio) in borderline {
-                let (least, info) = least_activation(sc, &ub_opt, i, settings);
-                stages.push(info);
-                let at_level = match least {
-                    Some(v) => v >= beta * (1.0 - settings.verify_rel_tol) - settings.level_abs_tol,
-                    None => ratio >= 1.0,
-                };
-                if at_level {
+            if tight.is_empty() {
+                if let Some((i, _)) = best {
                     tight.push(i);
                 }
             }
         }
-        if tight.is_empty() {
-            if let Some((i, _)) = best {
-                tight.push(i);
-            }
+        tight.sort_unstable();
+        for &i in &tight {
+            held[i] = true;
         }
-        for i in tight {
-            level[i] = Some(beta);
-        }
+        groups.push((tight, beta));
     }
-    let ub = caps(sc, &level, settings);
-    let (model, soc) = min_norm(sc, &ub, settings, "min-norm-soc");
+    let gcaps = capped(&groups, settings);
+    let (_, soc) = min_norm(sc, &sc.upper, &gcaps, settings, "min-norm-soc");
     stages.push(soc.info.clone());
-    if soc.outcome() != Outcome::Solved {
-        let status = match failed_status(p, &model, &soc) {
-            RecruitStatus::Infeasible { reason } => RecruitStatus::NumericalError {
-                detail: format!("min-norm stage reported infeasible after solved level stages: {reason}"),
-            },
-            s => s,
-        };
-        return Run { activations: last, status, stages, levels, polished: false };
-    }
-    let polished = polish(sc, &ub, &model, &soc, 2);
-    Run {
-        polished: polished.is_some(),
-        activations: polished.or_else(|| activations_of(&soc, n)),
-        status: RecruitStatus::Solved,
-        stages,
-        levels,
-    }
+    let activations = if soc.outcome() == Outcome::Solved { activations_of(&soc, n) } else { last };
+    Run { activations, status: RecruitStatus::Solved, stages, levels, polished: false }
 }

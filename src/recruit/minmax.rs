@@ -14,21 +14,37 @@ use super::scaling::Scaled;
 use super::settings::RecruitSettings;
 use super::solution::{RecruitStatus, Run};
 
+/// Groups held at a level: each member is capped, `a_i <= cap_g`. (Caps rather than
+/// shared-variable equalities: a borderline member wrongly put in a group then only
+/// costs a cap it does not reach, instead of forcing it equal to the others.)
+pub(crate) type Groups = [(Vec<usize>, f64)];
+
+/// Add the group caps.
+pub(crate) fn add_groups(model: &mut ConicModel, groups: &Groups) {
+    for (members, cap) in groups {
+        for &i in members {
+            model.le(&[(i, 1.0)], *cap, RowTag::Other);
+        }
+    }
+}
+
 /// One level LP: `min beta` over the muscles marked free (`a_i <= beta`);
-/// the others are held by `ub`. Variables: `a` (0..n), `beta` (n).
-/// Returns the model, the outcome and the row index of each free muscle's level row.
+/// the others are held by `ub` and `groups`. Variables: `a` (0..n), `beta` (n). Returns the model, the outcome and the row index of each free muscle's
+/// level row.
 pub(crate) fn level_lp(
     sc: &Scaled,
     ub: &[f64],
+    groups: &Groups,
     free: &[bool],
     settings: &RecruitSettings,
     name: &str,
 ) -> (ConicModel, StageOutcome, Vec<Option<usize>>) {
     let n = sc.n;
     let beta = n;
-    let mut model = ConicModel::new(n + 1);
+    let mut model = ConicModel::new(beta + 1);
     model.cost(beta, 1.0);
     model.feasibility(sc, ub);
+    add_groups(&mut model, groups);
     let mut rows = vec![None; n];
     for i in 0..n {
         if free[i] {
@@ -40,13 +56,15 @@ pub(crate) fn level_lp(
     (model, out, rows)
 }
 
-/// `min ||a||_2` over the feasible set with activation caps `ub`. Variables `a`, `t`.
-pub(crate) fn min_norm(sc: &Scaled, ub: &[f64], settings: &RecruitSettings, name: &str) -> (ConicModel, StageOutcome) {
+/// `min ||a||_2` over the feasible set with activation caps `ub` and `groups`.
+/// Variables `a`, `t`.
+pub(crate) fn min_norm(sc: &Scaled, ub: &[f64], groups: &Groups, settings: &RecruitSettings, name: &str) -> (ConicModel, StageOutcome) {
     let n = sc.n;
     let t = n;
-    let mut model = ConicModel::new(n + 1);
+    let mut model = ConicModel::new(t + 1);
     model.cost(t, 1.0);
     model.feasibility(sc, ub);
+    add_groups(&mut model, groups);
     let rest: Vec<usize> = (0..n).collect();
     model.soc(t, &rest);
     let out = model.solve(settings, name);
@@ -81,7 +99,7 @@ pub(crate) fn activations_of(out: &StageOutcome, n: usize) -> Option<Vec<f64>> {
 pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings) -> Run {
     let n = sc.n;
     let free = vec![true; n];
-    let (model, lp, _) = level_lp(sc, &sc.upper, &free, settings, "minmax-lp");
+    let (model, lp, _) = level_lp(sc, &sc.upper, &[], &free, settings, "minmax-lp");
     let mut stages = vec![lp.info.clone()];
     if lp.outcome() != Outcome::Solved {
         return Run { activations: activations_of(&lp, n), status: failed_status(p, &model, &lp), stages, levels: vec![], polished: false };
@@ -89,7 +107,7 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
     let beta = lp.x[n].max(0.0);
     let c = cap(beta, settings);
     let ub: Vec<f64> = sc.upper.iter().map(|&u| u.min(c)).collect();
-    let (model2, soc) = min_norm(sc, &ub, settings, "min-norm-soc");
+    let (model2, soc) = min_norm(sc, &ub, &[], settings, "min-norm-soc");
     stages.push(soc.info.clone());
     if soc.outcome() != Outcome::Solved {
         // keep the LP's (feasible, optimal) point; report why uniqueness failed

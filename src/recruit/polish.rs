@@ -8,7 +8,12 @@
 //! for p = 2 (the minimum-norm solution), Newton on `lambda` for p = 3. The
 //! polished point is accepted only if it satisfies the KKT conditions (free
 //! activations within their bounds, bound multipliers of the right sign) and lies
-//! near the interior-point answer; otherwise the interior-point answer stands.
+//! near the interior-point answer. Failing that, a short active-set walk changes one
+//! muscle per step (hold the worst bound violator; free the held muscle with the
+//! wrong-sign multiplier, or, if the held values make the equalities unsolvable, the
+//! least surely held one by s/z; this is what resolves muscles that the equalities
+//! pin just under a relaxed level cap). If the walk fails the interior-point answer
+//! stands.
 
 use super::conic::{ConicModel, RowTag, StageOutcome};
 use super::scaling::Scaled;
@@ -23,26 +28,36 @@ enum Held {
 }
 
 /// Bound rows tagged in `model`, classified by the solved pair (s, z): held iff
-/// `s <= z * ratio` and `s <= slack_max`.
-fn active_set(model: &ConicModel, out: &StageOutcome, n: usize, ratio: f64, slack_max: f64) -> Vec<Held> {
+/// `s <= z`. Also returns each held muscle's confidence `s / z` (smaller = surer).
+fn active_set(model: &ConicModel, out: &StageOutcome, n: usize) -> (Vec<Held>, Vec<f64>) {
     let mut held = vec![Held::Free; n];
+    let mut doubt = vec![0.0; n];
     for (r, tag) in model.tags.iter().enumerate() {
-        let on = out.s[r] <= out.z[r] * ratio && out.s[r] <= slack_max;
+        let on = out.s[r] <= out.z[r];
+        let d = out.s[r] / out.z[r].max(1e-300);
         match *tag {
             RowTag::Fixed(i) => held[i] = Held::Fixed,
-            RowTag::Lower(i) if on => held[i] = Held::Lower,
-            RowTag::Upper(i) if on => held[i] = Held::Upper,
+            RowTag::Lower(i) if on => (held[i], doubt[i]) = (Held::Lower, d),
+            RowTag::Upper(i) if on => (held[i], doubt[i]) = (Held::Upper, d),
             _ => {}
         }
     }
-    held
+    (held, doubt)
 }
 
-/// Active-set rules tried in turn: (slack/dual ratio, largest slack).
-/// The relaxed level cap sits `level_rel_tol` above the level, so a muscle the
-/// equalities pin at the level has a slack of that size and a dual near zero that the
-/// interior point may not resolve; the later rules free such small-but-nonzero slacks.
-const RULES: [(f64, f64); 3] = [(1.0, f64::INFINITY), (1.0, 1e-9), (1e-3, 1e-11)];
+/// What one KKT solve says about an active set.
+enum Verdict {
+    /// KKT point found.
+    Optimal(Vec<f64>),
+    /// The held activations leave the equalities unsolvable: free one.
+    Inconsistent,
+    /// Free muscle `i` leaves its bounds: hold it at the violated one.
+    Violates(usize, Held),
+    /// Held muscle `i` has a multiplier of the wrong sign: free it.
+    WrongSign(usize),
+    /// Numerical failure.
+    Failed,
+}
 
 /// Pseudo-inverse pieces of `m` (rows x cols): returns (U, sigma, V) with small singular values dropped.
 fn svd_parts(m: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>, DMatrix<f64>) {
@@ -58,22 +73,42 @@ fn svd_parts(m: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>, DMatrix<f64>) {
 /// Polish the answer `out` of `model` (activation variables `0..n`) for power `p`.
 pub(crate) fn polish(sc: &Scaled, ub: &[f64], model: &ConicModel, out: &StageOutcome, p: u32) -> Option<Vec<f64>> {
     let n = sc.n;
+    let a_ipm = &out.x[..n];
+    let (mut held, mut doubt) = active_set(model, out, n);
     let mut tried: Vec<Vec<Held>> = Vec::new();
-    for (ratio, slack_max) in RULES {
-        let held = active_set(model, out, n, ratio, slack_max);
+    // A short active-set walk from the interior-point guess: each step changes one muscle.
+    for _ in 0..(2 * n + 4) {
         if tried.contains(&held) {
-            continue;
+            return None;
         }
-        if let Some(a) = polish_with(sc, ub, &out.x[..n], &held, p) {
-            return Some(a);
+        tried.push(held.clone());
+        match polish_with(sc, ub, a_ipm, &held, p) {
+            Verdict::Optimal(a) => {
+                let scale_a = 1.0 + a_ipm.iter().cloned().fold(0.0, f64::max);
+                if a.iter().zip(a_ipm).any(|(x, y)| (x - y).abs() > 1e-3 * scale_a) {
+                    return None;
+                }
+                return Some(a);
+            }
+            Verdict::Inconsistent => {
+                let i = (0..n)
+                    .filter(|&i| matches!(held[i], Held::Lower | Held::Upper))
+                    .max_by(|&i, &j| doubt[i].total_cmp(&doubt[j]))?;
+                held[i] = Held::Free;
+            }
+            Verdict::Violates(i, h) => {
+                held[i] = h;
+                doubt[i] = 0.0;
+            }
+            Verdict::WrongSign(i) => held[i] = Held::Free,
+            Verdict::Failed => return None,
         }
-        tried.push(held);
     }
     None
 }
 
 /// Solve the KKT system for one active set; `None` if it fails the checks.
-fn polish_with(sc: &Scaled, ub: &[f64], a_ipm: &[f64], held: &[Held], p: u32) -> Option<Vec<f64>> {
+fn polish_with(sc: &Scaled, ub: &[f64], a_ipm: &[f64], held: &[Held], p: u32) -> Verdict {
     let n = sc.n;
     let mut a: Vec<f64> = (0..n)
         .map(|i| match held[i] {
@@ -124,7 +159,7 @@ fn polish_with(sc: &Scaled, ub: &[f64], a_ipm: &[f64], held: &[Held], p: u32) ->
             for _ in 0..50 {
                 let y = af.tr_mul(&lambda);
                 if y.iter().any(|&v| !(v > 0.0)) {
-                    return None;
+                    return Verdict::Failed;
                 }
                 let x = y.map(f64::sqrt);
                 let f = &af * &x - &r;
@@ -141,11 +176,11 @@ fn polish_with(sc: &Scaled, ub: &[f64], a_ipm: &[f64], held: &[Held], p: u32) ->
                     let col = af.column(c);
                     j += col * col.transpose() * w;
                 }
-                let step = j.svd(true, true).solve(&f, 1e-15).ok()?;
+                let Ok(step) = j.svd(true, true).solve(&f, 1e-15) else { return Verdict::Failed };
                 lambda -= step;
             }
             if !converged {
-                return None;
+                return Verdict::Failed;
             }
         }
     }
@@ -157,26 +192,39 @@ fn polish_with(sc: &Scaled, ub: &[f64], a_ipm: &[f64], held: &[Held], p: u32) ->
         }
     }
     if resid.amax() > 1e-11 * rscale {
-        return None;
+        return Verdict::Inconsistent;
     }
     let scale_a = 1.0 + a_ipm.iter().cloned().fold(0.0, f64::max);
     let grad = |v: f64| if p == 2 { v } else { v * v };
     let aty = sc.a.tr_mul(&lambda);
     let gscale = 1e-12 + a.iter().map(|&v| grad(v).abs()).fold(0.0, f64::max);
+    let (mut worst_bound, mut worst_sign) = ((0.0, None), (0.0, None));
     for i in 0..n {
         let mu = grad(a[i]) - aty[i];
-        let ok = match held[i] {
-            Held::Free => a[i] >= sc.lower[i] - 1e-10 * scale_a && a[i] <= ub[i] + 1e-10 * scale_a,
-            Held::Lower => mu >= -1e-7 * gscale,
-            Held::Upper => mu <= 1e-7 * gscale,
-            Held::Fixed => true,
-        };
-        if !ok || (a[i] - a_ipm[i]).abs() > 1e-3 * scale_a {
-            return None;
+        match held[i] {
+            Held::Free => {
+                let below = sc.lower[i] - a[i];
+                let above = a[i] - ub[i];
+                if below > 1e-10 * scale_a && below > worst_bound.0 {
+                    worst_bound = (below, Some((i, Held::Lower)));
+                }
+                if above > 1e-10 * scale_a && above > worst_bound.0 {
+                    worst_bound = (above, Some((i, Held::Upper)));
+                }
+            }
+            Held::Lower if mu < -1e-7 * gscale && -mu > worst_sign.0 => worst_sign = (-mu, Some(i)),
+            Held::Upper if mu > 1e-7 * gscale && mu > worst_sign.0 => worst_sign = (mu, Some(i)),
+            _ => {}
         }
+    }
+    if let Some((i, h)) = worst_bound.1 {
+        return Verdict::Violates(i, h);
+    }
+    if let Some(i) = worst_sign.1 {
+        return Verdict::WrongSign(i);
     }
     for i in 0..n {
         a[i] = a[i].clamp(sc.lower[i], ub[i]);
     }
-    Some(a)
+    Verdict::Optimal(a)
 }

@@ -16,7 +16,7 @@ use super::solution::{RecruitStatus, Run};
 pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings, power: u32) -> Run {
     let n = sc.n;
     let (model, out) = if power == 2 {
-        min_norm(sc, &sc.upper, settings, "poly2-soc")
+        min_norm(sc, &sc.upper, &[], settings, "poly2-soc")
     } else {
         // variables: a (0..n), t (n..2n), y (2n)
         let y = 2 * n;

@@ -28,6 +28,9 @@ pub struct RecruitSettings {
     /// `a_i <= beta` row exceeds this, not when below its inverse; in between a
     /// verification LP decides (dimensionless, > 1).
     pub tight_ratio: f64,
+    /// Lexicographic: a level at or below this fraction of the first level holds all
+    /// remaining muscles in one last group (dimensionless).
+    pub lex_floor_rel: f64,
     /// Lexicographic verification: a borderline muscle is at the level when its least
     /// activation over the optimal set is >= level * (1 - verify_rel_tol) (dimensionless).
     pub verify_rel_tol: f64,
@@ -60,9 +63,10 @@ impl Default for RecruitSettings {
             tol_feas: 1e-9,
             tol_infeas: 1e-8,
             level_rel_tol: 1e-7,
-            level_abs_tol: 1e-10,
+            level_abs_tol: 1e-8,
             tight_ratio: 1e2,
             verify_rel_tol: 1e-6,
+            lex_floor_rel: 1e-4,
             max_residual_rel: 1e-6,
             max_residual_abs: 1e-6,
             strength_tol: 1e-9,
@@ -106,6 +110,7 @@ impl RecruitSettings {
             return Err(ProblemError::InvalidSetting { name: "tight_ratio", value: self.tight_ratio, why: "must be finite and > 1" });
         }
         nonneg("verify_rel_tol", self.verify_rel_tol)?;
+        nonneg("lex_floor_rel", self.lex_floor_rel)?;
         nonneg("max_residual_rel", self.max_residual_rel)?;
         nonneg("max_residual_abs", self.max_residual_abs)?;
         nonneg("strength_tol", self.strength_tol)?;
