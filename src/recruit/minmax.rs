@@ -71,6 +71,34 @@ pub(crate) fn min_norm(sc: &Scaled, ub: &[f64], groups: &Groups, settings: &Recr
     (model, out)
 }
 
+/// Settings for a quick interior-point guess that only has to find the active set.
+pub(crate) fn guess_settings(settings: &RecruitSettings) -> RecruitSettings {
+    RecruitSettings {
+        tol_gap_abs: settings.guess_tol,
+        tol_gap_rel: settings.guess_tol,
+        tol_feas: settings.guess_tol,
+        ..settings.clone()
+    }
+}
+
+/// Fast path of stage 2: an interior-point guess on a thicker slab
+/// (`cap = beta (1 + guess_level_rel_tol) + level_abs_tol`) at the loose `guess_tol`,
+/// then exact polishing against the true caps `ub`. `None` if off or if polishing fails
+/// (the caller then solves stage 2 at full accuracy).
+fn fast_min_norm(sc: &Scaled, beta: f64, ub: &[f64], settings: &RecruitSettings, stages: &mut Vec<super::solution::StageInfo>) -> Option<Vec<f64>> {
+    if !settings.fast_polish {
+        return None;
+    }
+    let wide = beta.max(0.0) * (1.0 + settings.guess_level_rel_tol) + settings.level_abs_tol;
+    let ub_guess: Vec<f64> = sc.upper.iter().map(|&u| u.min(wide)).collect();
+    let (model, out) = min_norm(sc, &ub_guess, &[], &guess_settings(settings), "min-norm-soc-guess");
+    stages.push(out.info.clone());
+    if out.outcome() != Outcome::Solved {
+        return None;
+    }
+    polish(sc, ub, &model, &out, 2)
+}
+
 /// The level cap held in later stages.
 pub(crate) fn cap(level: f64, settings: &RecruitSettings) -> f64 {
     level.max(0.0) * (1.0 + settings.level_rel_tol) + settings.level_abs_tol
@@ -107,6 +135,9 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
     let beta = lp.x[n].max(0.0);
     let c = cap(beta, settings);
     let ub: Vec<f64> = sc.upper.iter().map(|&u| u.min(c)).collect();
+    if let Some(a) = fast_min_norm(sc, beta, &ub, settings, &mut stages) {
+        return Run { activations: Some(a), status: RecruitStatus::Solved, stages, levels: vec![beta], polished: true };
+    }
     let (model2, soc) = min_norm(sc, &ub, &[], settings, "min-norm-soc");
     stages.push(soc.info.clone());
     if soc.outcome() != Outcome::Solved {

@@ -6,17 +6,17 @@
 //!   `t_i^(1/3) >= |a_i|`, and `a_i >= lower_i >= 0`, so `t_i >= a_i^3`.
 
 use super::conic::{ConicModel, Outcome, RowTag};
-use super::minmax::{activations_of, failed_status, min_norm};
+use super::minmax::{activations_of, failed_status, guess_settings, min_norm};
 use super::polish::polish;
 use super::problem::RecruitmentProblem;
 use super::scaling::Scaled;
 use super::settings::RecruitSettings;
 use super::solution::{RecruitStatus, Run};
 
-pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings, power: u32) -> Run {
+fn model_and_solve(sc: &Scaled, settings: &RecruitSettings, power: u32, name: &str) -> (ConicModel, super::conic::StageOutcome) {
     let n = sc.n;
-    let (model, out) = if power == 2 {
-        min_norm(sc, &sc.upper, &[], settings, "poly2-soc")
+    if power == 2 {
+        min_norm(sc, &sc.upper, &[], settings, name)
     } else {
         // variables: a (0..n), t (n..2n), y (2n)
         let y = 2 * n;
@@ -29,10 +29,26 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
         for i in 0..n {
             model.pow(1.0 / 3.0, n + i, y, i);
         }
-        let out = model.solve(settings, "poly3-pow");
+        let out = model.solve(settings, name);
         (model, out)
-    };
-    let stages = vec![out.info.clone()];
+    }
+}
+
+pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings, power: u32) -> Run {
+    let n = sc.n;
+    let mut stages = Vec::new();
+    if settings.fast_polish {
+        // quick guess at the loose tolerance, exact polish; else the full-accuracy solve
+        let (model, out) = model_and_solve(sc, &guess_settings(settings), power, &format!("poly{power}-guess"));
+        stages.push(out.info.clone());
+        if out.outcome() == Outcome::Solved {
+            if let Some(a) = polish(sc, &sc.upper, &model, &out, power) {
+                return Run { activations: Some(a), status: RecruitStatus::Solved, stages, levels: vec![], polished: true };
+            }
+        }
+    }
+    let (model, out) = model_and_solve(sc, settings, power, &format!("poly{power}"));
+    stages.push(out.info.clone());
     if out.outcome() != Outcome::Solved {
         return Run { activations: activations_of(&out, n), status: failed_status(p, &model, &out), stages, levels: vec![], polished: false };
     }

@@ -34,6 +34,15 @@ pub struct RecruitSettings {
     /// Lexicographic verification: a borderline muscle is at the level when its least
     /// activation over the optimal set is >= level * (1 - verify_rel_tol) (dimensionless).
     pub verify_rel_tol: f64,
+    /// Fast path for the strictly convex stages: an interior-point guess at `guess_tol`
+    /// (on a slab `guess_level_rel_tol` thick for min/max), polished exactly; the
+    /// full-accuracy solve runs only if polishing fails (bool).
+    pub fast_polish: bool,
+    /// Gap and feasibility tolerance of the guess (dimensionless).
+    pub guess_tol: f64,
+    /// Relative thickness of the level slab for the min/max guess (dimensionless);
+    /// the polished answer uses the true cap (`level_rel_tol`).
+    pub guess_level_rel_tol: f64,
     /// Accept a solution only if `||C f + S s - d|| <= max_residual_rel * ||d|| + max_residual_abs`
     /// (dimensionless); otherwise the status is `NumericalError`.
     pub max_residual_rel: f64,
@@ -67,6 +76,9 @@ impl Default for RecruitSettings {
             tight_ratio: 1e2,
             verify_rel_tol: 1e-6,
             lex_floor_rel: 1e-4,
+            fast_polish: false,
+            guess_tol: 1e-7,
+            guess_level_rel_tol: 1e-5,
             max_residual_rel: 1e-6,
             max_residual_abs: 1e-6,
             strength_tol: 1e-9,
@@ -111,6 +123,8 @@ impl RecruitSettings {
         }
         nonneg("verify_rel_tol", self.verify_rel_tol)?;
         nonneg("lex_floor_rel", self.lex_floor_rel)?;
+        pos("guess_tol", self.guess_tol)?;
+        nonneg("guess_level_rel_tol", self.guess_level_rel_tol)?;
         nonneg("max_residual_rel", self.max_residual_rel)?;
         nonneg("max_residual_abs", self.max_residual_abs)?;
         nonneg("strength_tol", self.strength_tol)?;
