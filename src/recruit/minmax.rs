@@ -14,21 +14,37 @@ use super::scaling::Scaled;
 use super::settings::RecruitSettings;
 use super::solution::{RecruitStatus, Run};
 
+/// Groups held at a level: each member is capped, `a_i <= cap_g`. (Caps rather than
+/// shared-variable equalities: a borderline member wrongly put in a group then only
+/// costs a cap it does not reach, instead of forcing it equal to the others.)
+pub(crate) type Groups = [(Vec<usize>, f64)];
+
+/// Add the group caps.
+pub(crate) fn add_groups(model: &mut ConicModel, groups: &Groups) {
+    for (members, cap) in groups {
+        for &i in members {
+            model.le(&[(i, 1.0)], *cap, RowTag::Other);
+        }
+    }
+}
+
 /// One level LP: `min beta` over the muscles marked free (`a_i <= beta`);
-/// the others are held by `ub`. Variables: `a` (0..n), `beta` (n).
-/// Returns the model, the outcome and the row index of each free muscle's level row.
+/// the others are held by `ub` and `groups`. Variables: `a` (0..n), `beta` (n). Returns the model, the outcome and the row index of each free muscle's
+/// level row.
 pub(crate) fn level_lp(
     sc: &Scaled,
     ub: &[f64],
+    groups: &Groups,
     free: &[bool],
     settings: &RecruitSettings,
     name: &str,
 ) -> (ConicModel, StageOutcome, Vec<Option<usize>>) {
     let n = sc.n;
     let beta = n;
-    let mut model = ConicModel::new(n + 1);
+    let mut model = ConicModel::new(beta + 1);
     model.cost(beta, 1.0);
     model.feasibility(sc, ub);
+    add_groups(&mut model, groups);
     let mut rows = vec![None; n];
     for i in 0..n {
         if free[i] {
@@ -40,17 +56,47 @@ pub(crate) fn level_lp(
     (model, out, rows)
 }
 
-/// `min ||a||_2` over the feasible set with activation caps `ub`. Variables `a`, `t`.
-pub(crate) fn min_norm(sc: &Scaled, ub: &[f64], settings: &RecruitSettings, name: &str) -> (ConicModel, StageOutcome) {
+/// `min ||a||_2` over the feasible set with activation caps `ub` and `groups`.
+/// Variables `a`, `t`.
+pub(crate) fn min_norm(sc: &Scaled, ub: &[f64], groups: &Groups, settings: &RecruitSettings, name: &str) -> (ConicModel, StageOutcome) {
     let n = sc.n;
     let t = n;
-    let mut model = ConicModel::new(n + 1);
+    let mut model = ConicModel::new(t + 1);
     model.cost(t, 1.0);
     model.feasibility(sc, ub);
+    add_groups(&mut model, groups);
     let rest: Vec<usize> = (0..n).collect();
     model.soc(t, &rest);
     let out = model.solve(settings, name);
     (model, out)
+}
+
+/// Settings for a quick interior-point guess that only has to find the active set.
+pub(crate) fn guess_settings(settings: &RecruitSettings) -> RecruitSettings {
+    RecruitSettings {
+        tol_gap_abs: settings.guess_tol,
+        tol_gap_rel: settings.guess_tol,
+        tol_feas: settings.guess_tol,
+        ..settings.clone()
+    }
+}
+
+/// Fast path of stage 2: an interior-point guess on a thicker slab
+/// (`cap = beta (1 + guess_level_rel_tol) + level_abs_tol`) at the loose `guess_tol`,
+/// then exact polishing against the true caps `ub`. `None` if off or if polishing fails
+/// (the caller then solves stage 2 at full accuracy).
+fn fast_min_norm(sc: &Scaled, beta: f64, ub: &[f64], settings: &RecruitSettings, stages: &mut Vec<super::solution::StageInfo>) -> Option<Vec<f64>> {
+    if !settings.fast_polish {
+        return None;
+    }
+    let wide = beta.max(0.0) * (1.0 + settings.guess_level_rel_tol) + settings.level_abs_tol;
+    let ub_guess: Vec<f64> = sc.upper.iter().map(|&u| u.min(wide)).collect();
+    let (model, out) = min_norm(sc, &ub_guess, &[], &guess_settings(settings), "min-norm-soc-guess");
+    stages.push(out.info.clone());
+    if out.outcome() != Outcome::Solved {
+        return None;
+    }
+    polish(sc, ub, &model, &out, 2)
 }
 
 /// The level cap held in later stages.
@@ -81,7 +127,7 @@ pub(crate) fn activations_of(out: &StageOutcome, n: usize) -> Option<Vec<f64>> {
 pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings) -> Run {
     let n = sc.n;
     let free = vec![true; n];
-    let (model, lp, _) = level_lp(sc, &sc.upper, &free, settings, "minmax-lp");
+    let (model, lp, _) = level_lp(sc, &sc.upper, &[], &free, settings, "minmax-lp");
     let mut stages = vec![lp.info.clone()];
     if lp.outcome() != Outcome::Solved {
         return Run { activations: activations_of(&lp, n), status: failed_status(p, &model, &lp), stages, levels: vec![], polished: false };
@@ -89,7 +135,10 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
     let beta = lp.x[n].max(0.0);
     let c = cap(beta, settings);
     let ub: Vec<f64> = sc.upper.iter().map(|&u| u.min(c)).collect();
-    let (model2, soc) = min_norm(sc, &ub, settings, "min-norm-soc");
+    if let Some(a) = fast_min_norm(sc, beta, &ub, settings, &mut stages) {
+        return Run { activations: Some(a), status: RecruitStatus::Solved, stages, levels: vec![beta], polished: true };
+    }
+    let (model2, soc) = min_norm(sc, &ub, &[], settings, "min-norm-soc");
     stages.push(soc.info.clone());
     if soc.outcome() != Outcome::Solved {
         // keep the LP's (feasible, optimal) point; report why uniqueness failed
