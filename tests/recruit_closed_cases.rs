@@ -277,3 +277,20 @@ fn iteration_cap_is_respected() {
     assert!(r.iterations <= 2 * r.stages.len() as u32);
     assert!(r.activations.iter().all(|a| a.is_finite()));
 }
+
+/// Every muscle capped at zero against a nonzero demand: the interior point
+/// cannot certify this degenerate set, the minimum-shortfall LP does.
+#[test]
+fn all_muscles_capped_at_zero_is_infeasible_under_every_criterion() {
+    use legforce::recruit::{solve, Criterion, RecruitSettings, RecruitStatus, RecruitmentProblem};
+    use nalgebra::{DMatrix, DVector};
+    let c = DMatrix::from_row_slice(2, 3, &[0.05, 0.03, -0.02, 0.0, 0.04, 0.01]);
+    for crit in [Criterion::MinMax, Criterion::MinMaxLexicographic, Criterion::Polynomial { power: 2 }, Criterion::Polynomial { power: 3 }] {
+        let p = RecruitmentProblem::new(c.clone(), DVector::from_vec(vec![10.0, 5.0]), DVector::from_vec(vec![500.0, 300.0, 200.0]))
+            .with_criterion(crit)
+            .with_bounds(None, Some(DVector::zeros(3)));
+        let r = solve(&p, &RecruitSettings::default()).unwrap();
+        assert!(matches!(r.status, RecruitStatus::Infeasible { .. }), "{crit:?}: {:?}", r.status);
+        assert!(r.activations.iter().all(|a| a.is_finite()));
+    }
+}

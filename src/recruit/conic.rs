@@ -125,6 +125,28 @@ impl ConicModel {
             entries.extend((0..sc.n).filter(|&i| sc.a[(r, i)] != 0.0).map(|i| (i, sc.a[(r, i)])));
             self.eq(&entries, sc.b[r], RowTag::Equality(sc.origin[r].clone()));
         }
+        self.bounds(sc, ub);
+    }
+
+    /// `A a + p - m = b` with free slacks `p, m >= 0` at variables `first_slack..`
+    /// (p for row r at `first_slack + r`, m at `first_slack + rows + r`), then the bounds.
+    pub fn elastic_feasibility(&mut self, sc: &Scaled, ub: &[f64], first_slack: usize) {
+        let rows = sc.a.nrows();
+        let mut entries = Vec::with_capacity(sc.n + 2);
+        for r in 0..rows {
+            entries.clear();
+            entries.extend((0..sc.n).filter(|&i| sc.a[(r, i)] != 0.0).map(|i| (i, sc.a[(r, i)])));
+            entries.push((first_slack + r, 1.0));
+            entries.push((first_slack + rows + r, -1.0));
+            self.eq(&entries, sc.b[r], RowTag::Equality(sc.origin[r].clone()));
+        }
+        for j in first_slack..first_slack + 2 * rows {
+            self.le(&[(j, -1.0)], 0.0, RowTag::Other);
+        }
+        self.bounds(sc, ub);
+    }
+
+    fn bounds(&mut self, sc: &Scaled, ub: &[f64]) {
         for i in 0..sc.n {
             if ub[i] <= sc.lower[i] {
                 self.eq(&[(i, 1.0)], sc.lower[i], RowTag::Fixed(i));

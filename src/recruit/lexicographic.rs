@@ -86,7 +86,8 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
                 RecruitStatus::Infeasible { reason } if stage > 0 => RecruitStatus::NumericalError {
                     detail: format!("level stage {} reported infeasible after solved stages: {reason}", stage + 1),
                 },
-                s => s,
+                RecruitStatus::Infeasible { reason } => RecruitStatus::Infeasible { reason },
+                s => super::minmax::elastic_status(p, sc, &sc.upper, settings, &mut stages).unwrap_or(s),
             };
             let activations = if stage == 0 { activations_of(&out, n) } else { last };
             return Run { activations, status, stages, levels, polished: false };

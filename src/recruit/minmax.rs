@@ -114,6 +114,41 @@ pub(crate) fn failed_status(p: &RecruitmentProblem, model: &ConicModel, out: &St
     }
 }
 
+/// Scaled-row shortfall above which the elastic check calls a problem infeasible.
+const SHORTFALL_TOL: f64 = 1e-6;
+
+/// When a level LP stalls (interior-point methods can fail to certify
+/// infeasibility on degenerate sets, e.g. every muscle capped at 0), decide
+/// feasibility with an LP that always has a solution: minimize the total
+/// slack of `A a + p - m = b` within the bounds. A positive optimum proves
+/// infeasibility and names the rows that cannot be met.
+pub(crate) fn elastic_status(p: &RecruitmentProblem, sc: &Scaled, ub: &[f64], settings: &RecruitSettings, stages: &mut Vec<super::solution::StageInfo>) -> Option<RecruitStatus> {
+    let rows = sc.a.nrows();
+    let mut model = ConicModel::new(sc.n + 2 * rows);
+    for j in sc.n..sc.n + 2 * rows {
+        model.cost(j, 1.0);
+    }
+    model.elastic_feasibility(sc, ub, sc.n);
+    let out = model.solve(settings, "elastic-feasibility");
+    stages.push(out.info.clone());
+    if out.outcome() != Outcome::Solved {
+        return None;
+    }
+    let short: Vec<usize> = (0..rows).filter(|&r| out.x[sc.n + r] + out.x[sc.n + rows + r] > SHORTFALL_TOL).collect();
+    if short.is_empty() {
+        return None;
+    }
+    let mut dofs: Vec<String> = Vec::new();
+    for &r in &short {
+        match &sc.origin[r] {
+            super::scaling::RowOrigin::Dof(j) => dofs.push(format!("'{}'", p.dof_name(*j))),
+            super::scaling::RowOrigin::Projected(js) => dofs.extend(js.iter().map(|j| format!("'{}'", p.dof_name(*j)))),
+        }
+    }
+    dofs.dedup();
+    Some(RecruitStatus::Infeasible { reason: format!("no activations within the bounds meet the demand at dofs {} (shown by a minimum-shortfall LP)", dofs.join(", ")) })
+}
+
 /// Finite activations of a stage, if any.
 pub(crate) fn activations_of(out: &StageOutcome, n: usize) -> Option<Vec<f64>> {
     if out.finite && out.x.len() >= n {
@@ -130,7 +165,13 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
     let (model, lp, _) = level_lp(sc, &sc.upper, &[], &free, settings, "minmax-lp");
     let mut stages = vec![lp.info.clone()];
     if lp.outcome() != Outcome::Solved {
-        return Run { activations: activations_of(&lp, n), status: failed_status(p, &model, &lp), stages, levels: vec![], polished: false };
+        let mut status = failed_status(p, &model, &lp);
+        if !matches!(status, RecruitStatus::Infeasible { .. }) {
+            if let Some(s) = elastic_status(p, sc, &sc.upper, settings, &mut stages) {
+                status = s;
+            }
+        }
+        return Run { activations: activations_of(&lp, n), status, stages, levels: vec![], polished: false };
     }
     let beta = lp.x[n].max(0.0);
     let c = cap(beta, settings);

@@ -50,7 +50,11 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
     let (model, out) = model_and_solve(sc, settings, power, &format!("poly{power}"));
     stages.push(out.info.clone());
     if out.outcome() != Outcome::Solved {
-        return Run { activations: activations_of(&out, n), status: failed_status(p, &model, &out), stages, levels: vec![], polished: false };
+        let status = match failed_status(p, &model, &out) {
+            RecruitStatus::Infeasible { reason } => RecruitStatus::Infeasible { reason },
+            s => super::minmax::elastic_status(p, sc, &sc.upper, settings, &mut stages).unwrap_or(s),
+        };
+        return Run { activations: activations_of(&out, n), status, stages, levels: vec![], polished: false };
     }
     let polished = polish(sc, &sc.upper, &model, &out, power);
     Run {

@@ -75,7 +75,7 @@ impl Solution {
 /// Why a load case has no answer.
 #[derive(Clone, Debug, thiserror::Error)]
 pub enum SolveError {
-    #[error("{side} leg: {reason}")]
+    #[error("{side} leg: infeasible: {reason}")]
     Infeasible { side: &'static str, reason: String },
     #[error("{side} leg: the solver did not converge ({status})")]
     Numerical { side: &'static str, status: String },
