@@ -41,6 +41,40 @@ enum Command {
         #[arg(long)]
         model: Option<PathBuf>,
     },
+    /// Forces, activations and masses for the finite-element stage (LS-DYNA curves or JSON).
+    ExportFe {
+        /// A prediction request or a prediction response, or - for stdin.
+        #[arg(long)]
+        input: PathBuf,
+        #[arg(long, default_value = "lsdyna")]
+        format: String,
+        #[arg(long)]
+        model: Option<PathBuf>,
+    },
+    /// Regenerate the validation report (Table 4-4, the 144 trials, tuning) into DIR.
+    Validate {
+        #[arg(long, default_value = "docs/validation")]
+        out: PathBuf,
+        /// The study's subject files.
+        #[arg(long, default_value = "subjects")]
+        subjects: PathBuf,
+        #[arg(long)]
+        model: Option<PathBuf>,
+    },
+    /// EMG recordings to activation levels.
+    Emg {
+        #[command(subcommand)]
+        command: EmgCommand,
+    },
+}
+
+#[derive(Subcommand)]
+enum EmgCommand {
+    /// Process a session manifest (C3D/CSV recordings) and print the processed session as JSON.
+    Process {
+        #[arg(long)]
+        manifest: PathBuf,
+    },
 }
 
 fn main() -> ExitCode {
@@ -51,6 +85,15 @@ fn main() -> ExitCode {
             .and_then(|m| cli::read_input(&input).and_then(|t| cli::moment_arms::run(&m, &t).map_err(|e| e.to_string()))),
         Command::Predict { input, model } => cli::load_model(model.as_deref())
             .and_then(|m| cli::read_input(&input).and_then(|t| cli::predict::run(&m, &t).map_err(|e| e.to_string()))),
+        Command::ExportFe { input, format, model } => cli::load_model(model.as_deref())
+            .and_then(|m| cli::read_input(&input).and_then(|t| cli::export_fe::run(&m, &t, &format).map_err(|e| e.to_string()))),
+        Command::Validate { out, subjects, model } => cli::load_model(model.as_deref()).and_then(|m| {
+            let mut progress = |line: &str| eprintln!("validate: {line}");
+            legforce::validation::run(&m, &subjects, &out, &mut progress).map(|_| format!("wrote {}", out.join("REPORT.md").display()))
+        }),
+        Command::Emg { command: EmgCommand::Process { manifest } } => legforce::emg::process_manifest(&manifest)
+            .map_err(|e| e.to_string())
+            .map(|s| serde_json::to_string_pretty(&s).expect("JSON values serialize")),
     };
     match result {
         Ok(out) => {

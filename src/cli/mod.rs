@@ -1,6 +1,7 @@
 //! The command-line subcommands as library functions: each takes its input
 //! and returns the JSON text to print, so `main.rs` only parses arguments.
 
+pub mod export_fe;
 pub mod import_osim;
 pub mod moment_arms;
 pub mod predict;

@@ -83,7 +83,7 @@ pub struct Request {
     pub case: LoadCase,
 }
 
-const TASK_KEYS: &[&str] = &["subject", "strength", "task", "posture", "pedal", "criterion", "power", "bounds", "supports", "seatback_deg", "gravity"];
+const TASK_KEYS: &[&str] = &["subject", "strength", "task", "posture", "pedal", "criterion", "power", "bounds", "supports", "seatback_deg", "gravity", "foot_centre_calcn_m"];
 const GENERIC_KEYS: &[&str] = &["subject", "strength", "posture", "loads", "criterion", "power", "bounds", "supports", "pelvis_tilt_deg", "gravity"];
 
 /// Default supports of braking and bracing: the footplate and seat hold the
@@ -117,9 +117,21 @@ pub fn parse(v: &Value, base: &Model) -> Result<(Request, Model), FieldError> {
         let postures = parse_posture(input::required(o, "posture", "")?, &model, &sides)?;
         let pedal = parse_pedal(input::required(o, "pedal", "")?)?;
         let supports = parse_supports(o, &sides)?;
+        let centre = match input::optional(o, "foot_centre_calcn_m") {
+            Some(c) => {
+                let p = vec3(c, "foot_centre_calcn_m")?;
+                if p.norm() > 0.3 {
+                    return Err(FieldError::new("foot_centre_calcn_m", "must be within 0.3 m of the calcaneus origin"));
+                }
+                p
+            }
+            None => Vector3::from(conventions::FOOT_CENTRE_CALCN_M),
+        };
         let mut legs = Vec::new();
         for (&(side, share), posture) in task.feet().iter().zip(postures) {
-            let load = conventions::foot_load(&model, side, &pedal, share);
+            let mut load = conventions::foot_load(&model, side, &pedal, share);
+            // Given for the right foot; the left is its mirror image.
+            load.point_m = if side == Side::Left { Vector3::new(centre.x, centre.y, -centre.z) } else { centre };
             legs.push(leg_case(&model, side, posture, vec![load], supports.clone(), &strength));
         }
         (Some(task), conventions::pelvis_pose(seatback), legs)

@@ -156,12 +156,15 @@ pub fn write(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dyn 
     let per_leg = |r: &Value| group_sum(r, pf) + group_sum(r, ke);
     writeln!(md, "- One-foot braking per leg exceeds two-foot bracing (plantarflexors + knee extensors): {}.", (0..3).all(|k| per_leg(&minmax[k]) > per_leg(&minmax[k + 3]))).unwrap();
     let idle: Vec<String> = REPORT_GROUPS[4].1.iter().map(|n| format!("{n} {}", minmax.iter().map(|r| format!("{:.0}", force(r, "right", n))).collect::<Vec<_>>().join("/"))).collect();
-    writeln!(md, "- Antagonists (N, six conditions): {}. Hamstrings and toe extensors stay at zero; tibialis anterior does not (section 3).", idle.join("; ")).unwrap();
+    writeln!(md, "- Antagonists (N, six conditions): {}. Hamstrings and toe extensors stay at zero; tibialis anterior does not (section 2, joint demands).", idle.join("; ")).unwrap();
     let hipflex: Vec<String> = ["Sartorius", "Gracilis", "Iliopsoas", "RectusFemoris"].iter().map(|n| format!("{n} {}", minmax.iter().map(|r| format!("{:.0}", force(r, "right", n))).collect::<Vec<_>>().join("/"))).collect();
     writeln!(md, "- Hip flexors (N): {}. Sartorius and gracilis are hip flexors too and carry force where the hip flexion demand needs them.\n", hipflex.join("; ")).unwrap();
 
     // Part B: evidence for the conventions.
     md.push_str(&evidence(model, &average, &factors, &cond, progress)?);
+
+    // Part D: the 144 trials.
+    md.push_str(&trials(model, subjects_dir, out, progress)?);
 
     // Part C: muscle mass.
     let standing = json!({"posture": {"convention": "model", "right": zero_posture(), "left": zero_posture()}, "loads": [], "gravity": false});
@@ -170,8 +173,6 @@ pub fn write(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dyn 
     writeln!(md, "## 4. Muscle mass\n").unwrap();
     writeln!(md, "Both legs at the standing posture (all coordinates 0), 1056 kg/m^3 x PCSA x cos(pennation) x path length (Table A1 PCSA and pennation, gait2392 path lengths): **{mass:.2} kg**, against the study's 17.75 kg. The path length is origin to insertion, tendon included; the study's FE muscles (section 5.2.1) evidently used shorter lengths, which the study does not print, so the difference is reported, not fitted.\n").unwrap();
 
-    // Part D: the 144 trials.
-    md.push_str(&trials(model, subjects_dir, out, progress)?);
     Ok(md)
 }
 
@@ -218,7 +219,7 @@ fn evidence(model: &Model, average: &Value, factors: &Value, cond: &dyn Fn(&str)
     writeln!(md).unwrap();
     // Demands: gravity, seatback angle, subtalar.
     writeln!(md, "### Joint demands at 120 degrees and what moves them\n\nMuscle moments (N m) the one-foot 120-degree condition asks for, and the knee-extensor sum (N), under variations that are *not* adopted: they show where the differences from the study come from.\n").unwrap();
-    writeln!(md, "| variant | hip_flexion | knee_angle | ankle_angle | subtalar_angle | largest activation | knee extensors (N) |\n|---|---|---|---|---|---|---|").unwrap();
+    writeln!(md, "| variant | hip_flexion | knee_angle | ankle_angle | subtalar_angle | largest activation | knee extensors (N) | tibialis anterior (N) | peroneus brevis (N) |\n|---|---|---|---|---|---|---|---|---|").unwrap();
     let base = cond(CONDITIONS[0])?;
     let variants: Vec<(&str, Value)> = vec![
         ("as documented (seatback 100 deg, gravity on)", condition_request(average, &base, factors, "minmax")),
@@ -237,14 +238,20 @@ fn evidence(model: &Model, average: &Value, factors: &Value, cond: &dyn Fn(&str)
             r["seatback_deg"] = json!(108.0);
             r
         }),
+        ("foot centre 2 cm medial (calcn z -0.02 m)", {
+            let mut r = condition_request(average, &base, factors, "minmax");
+            r["foot_centre_calcn_m"] = json!([0.12, -0.01, -0.02]);
+            r
+        }),
     ];
     for (label, req) in variants {
         progress(&format!("demand variant: {label}"));
         let r = predict_value(model, &req).map_err(|e| e.to_string())?;
         let jm = &r["joint_moments_Nm"]["right"];
-        writeln!(md, "| {label} | {:.1} | {:.1} | {:.1} | {:.1} | {:.3} | {:.0} |", f(&jm["hip_flexion"]), f(&jm["knee_angle"]), f(&jm["ankle_angle"]), f(&jm["subtalar_angle"]), f(&r["max_activation"]), group_sum(&r, REPORT_GROUPS[1].1)).unwrap();
+        writeln!(md, "| {label} | {:.1} | {:.1} | {:.1} | {:.1} | {:.3} | {:.0} | {:.0} | {:.0} |", f(&jm["hip_flexion"]), f(&jm["knee_angle"]), f(&jm["ankle_angle"]), f(&jm["subtalar_angle"]), f(&r["max_activation"]), group_sum(&r, REPORT_GROUPS[1].1), force(&r, "right", "TibialisAnterior"), force(&r, "right", "PeroneusBrevis")).unwrap();
     }
     writeln!(md).unwrap();
+    writeln!(md, "Reading: the weight of the leg (gravity on, as specified) adds about 44 N m of hip flexion demand in the seated posture; it, not the pedal, sets the largest activation at 120 degrees (hip flexors at the min/max level). The knee-extensor excess at 120 degrees comes from the knee and hip demands of the posture: a torso line 4 to 8 degrees further back removes most of it, but the study does not give that angle, so it stays at the documented 100-degree seatback. The subtalar demand (+17 N m, inversion) comes from the pedal load at the documented foot centre about gait2392's oblique subtalar axis; it is what recruits tibialis posterior and, through the min-norm tie-break, some tibialis anterior (an inverter) instead of the study's peroneus brevis. With the load 2 cm medial the demand falls to a few N m and tibialis anterior to zero, as in Table 4-4; the foot centre stays as documented.\n").unwrap();
     Ok(md)
 }
 
@@ -278,7 +285,7 @@ fn trials(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dyn FnM
     }
     std::fs::write(out.join("figure_4_5.csv"), csv).map_err(|e| e.to_string())?;
     writeln!(md, "## 3. The 144 subject trials against measured EMG (Figure 4-5)\n").unwrap();
-    writeln!(md, "Each trial of Appendix C with the subject's own dimensions and mass and the study's Table 4-2 factors, `minmax`, right leg. Predicted channel activation (force over strength; MG and LG both against Gastrocnemius; GMED and GMAX against the three gluteus medius / maximus parts as a whole, their total force over total strength) against the measured EMG level. Data: [figure_4_5.csv](figure_4_5.csv); plot: [figure_4_5.svg](figure_4_5.svg) (measured vertical, predicted horizontal, black maximal, gray 50% trials, as the study's figure).\n").unwrap();
+    writeln!(md, "Each trial of Appendix C with the subject's own dimensions and mass and the study's Table 4-2 factors, `minmax`, right leg. Predicted channel activation (force over strength; MG and LG both against Gastrocnemius; GMED and GMAX against the three gluteus medius / maximus parts as a whole, their total force over total strength) against the measured EMG level. Data: [figure_4_5.csv](figure_4_5.csv); plot: [figure_4_5.svg](figure_4_5.svg) (measured vertical, predicted horizontal, black maximal, gray 50% trials, as the study's figure; predictions above 1.2 are drawn at 1.2).\n").unwrap();
     writeln!(md, "Trials solved: {} of 144{}.\n", rows.len() / 12, if failures.is_empty() { String::new() } else { format!("; without a solution: {}", failures.join("; ")) }).unwrap();
     writeln!(md, "| channel | trials | correlation | RMS difference | mean measured | mean predicted |\n|---|---|---|---|---|---|").unwrap();
     let mut panels = Vec::new();
