@@ -41,6 +41,15 @@ enum Command {
         #[arg(long)]
         model: Option<PathBuf>,
     },
+    /// Strength factors for one subject from its MVC tests and EMG (subjects/ file in, JSON on stdout).
+    Tune {
+        /// Subject file (subjects/subjectNN.json shape), or - for stdin.
+        #[arg(long)]
+        subject: PathBuf,
+        /// Model directory (default: the embedded musculoskeletal/delp1990).
+        #[arg(long)]
+        model: Option<PathBuf>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -51,6 +60,8 @@ fn main() -> ExitCode {
             .and_then(|m| cli::read_input(&input).and_then(|t| cli::moment_arms::run(&m, &t).map_err(|e| e.to_string()))),
         Command::Predict { input, model } => cli::load_model(model.as_deref())
             .and_then(|m| cli::read_input(&input).and_then(|t| cli::predict::run(&m, &t).map_err(|e| e.to_string()))),
+        Command::Tune { subject, model } => cli::load_model(model.as_deref())
+            .and_then(|m| cli::read_input(&subject).and_then(|t| cli::tune::run(&m, &t).map_err(|e| e.to_string()))),
     };
     match result {
         Ok(out) => {

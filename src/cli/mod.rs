@@ -4,6 +4,7 @@
 pub mod import_osim;
 pub mod moment_arms;
 pub mod predict;
+pub mod tune;
 
 use crate::model::Model;
 use std::path::Path;
