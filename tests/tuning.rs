@@ -38,7 +38,7 @@ fn all_subjects_tune_and_knee_groups_follow_table_4_2() {
         }
         for c in &r.channels {
             assert!(c.model_activation.is_finite() && c.model_activation >= 0.0, "subject {n} {}: {}", c.channel, c.model_activation);
-            assert_eq!(c.used, c.model_activation > 1e-6);
+            assert_eq!(c.used, c.model_activation > 1e-3 * c.beta);
             assert!((c.ratio - c.model_activation / c.measured_activation).abs() < 1e-12);
             assert!(c.model_activation <= c.beta * (1.0 + 1e-6));
         }
@@ -197,4 +197,41 @@ fn mvc_load_cases_statics() {
     let s = legforce::tasks::solve(&model, &case, &mut ws, &Default::default()).unwrap();
     let sup: Vec<usize> = s.legs[0].supports.iter().map(|(k, _)| *k).collect();
     assert_eq!(sup, vec![0, 1, 2]);
+}
+
+#[test]
+fn knee_capacity_and_the_report() {
+    use legforce::tuning::capacity::{baseline_strengths, knee_capacity, AnkleIn, KneeAction};
+    let model = Model::embedded();
+    let mut ws = Workspace::new(&model);
+    let s = baseline_strengths(&model);
+    let cap = |a, k| knee_capacity(&model, &mut Workspace::new(&model), -90.0, a, k, &s).unwrap();
+    let (e, f) = (cap(KneeAction::Extension, AnkleIn::Muscles), cap(KneeAction::Flexion, AnkleIn::Muscles));
+    let (eh, fh) = (cap(KneeAction::Extension, AnkleIn::Held), cap(KneeAction::Flexion, AnkleIn::Held));
+    println!("knee 90: extension {e:.1} N m (ankle held {eh:.1}), flexion {f:.1} N m (ankle held {fh:.1})");
+    assert!(e > f && f > 0.0);
+    // Holding more coordinates can only help.
+    assert!(eh >= e * (1.0 - 1e-6) && fh >= f * (1.0 - 1e-6));
+    // Extension capacity falls with flexion in gait2392 between 30 and 110 deg.
+    let e30 = knee_capacity(&model, &mut ws, -30.0, KneeAction::Extension, AnkleIn::Muscles, &s).unwrap();
+    assert!(e30 > e);
+
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("tuning-report");
+    let subjects = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("subjects");
+    let r = legforce::tuning::report::write(&model, &subjects, &out).unwrap();
+    assert_eq!(r.subjects.len(), 12);
+    let md = std::fs::read_to_string(out.join("TUNING.md")).unwrap();
+    assert!(md.contains("Pearson r") && md.contains("Appendix D's Model column repeats"));
+    for f in ["factors_vs_table_4_2.svg", "knee_capacity.svg", "belt_sensitivity.svg", "tuning.json"] {
+        assert!(std::fs::metadata(out.join(f)).unwrap().len() > 1000, "{f}");
+    }
+    for (g, rr) in &r.correlation {
+        if matches!(g, Group::KneeExtensors | Group::KneeFlexors) {
+            assert!(*rr >= 0.8, "{}: {rr}", g.name());
+        }
+    }
+    // Same input, same report.
+    let first = md;
+    legforce::tuning::report::write(&model, &subjects, &out).unwrap();
+    assert_eq!(first, std::fs::read_to_string(out.join("TUNING.md")).unwrap());
 }

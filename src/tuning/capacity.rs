@@ -2,16 +2,28 @@
 //! flexion moment the leg's muscles can hold with no activation above 1.
 //!
 //! Min/max recruitment is positively homogeneous: for a demand of 1 N m on
-//! knee_angle alone (every other coordinate held by a free support, as the
-//! MVC rig holds the hip and as nothing is asked of the ankle), the optimal
-//! level beta gives the capacity 1/beta N m at activation 1. Strengths as
-//! given (Table A1 for the baseline); posture as the MVC tests except the
-//! knee angle.
+//! knee_angle alone, the optimal level beta gives the capacity 1/beta N m at
+//! activation 1. The hip coordinates are always held by free supports (as the
+//! MVC rig holds them). The ankle and subtalar either are held too
+//! ([`AnkleIn::Held`]: the pure knee capacity, biarticular gastrocnemius free
+//! to flex the knee) or are the muscles' with zero demand ([`AnkleIn::Muscles`]:
+//! the MVC tests' conditions, where gastrocnemius's ankle moment must be
+//! balanced by other muscles). Strengths as given (Table A1 for the baseline);
+//! posture as the MVC tests except the knee angle.
 
 use crate::geometry::{muscle_geometry, LegPosture, Workspace};
 use crate::model::{Model, Side, LEG_COORDINATES, N_COORD};
 use crate::recruit::{self, Criterion, RecruitSettings, RecruitmentProblem};
 use nalgebra::{DMatrix, DVector};
+
+/// Who holds the ankle and subtalar coordinates.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum AnkleIn {
+    /// Free supports (nothing is asked of the muscles there).
+    Held,
+    /// The muscles, with zero demand (as in the MVC tests).
+    Muscles,
+}
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum KneeAction {
@@ -37,7 +49,7 @@ impl KneeAction {
 
 /// Capacity (N m at activation 1) of the right leg at `knee_angle_deg` (OpenSim sign, negative in flexion),
 /// MVC posture otherwise, with `strengths` (Table A1 order, N).
-pub fn knee_capacity(model: &Model, ws: &mut Workspace, knee_angle_deg: f64, action: KneeAction, strengths: &[f64]) -> Result<f64, String> {
+pub fn knee_capacity(model: &Model, ws: &mut Workspace, knee_angle_deg: f64, action: KneeAction, ankle: AnkleIn, strengths: &[f64]) -> Result<f64, String> {
     let mut deg = super::mvc::MVC_POSTURE_DEG;
     deg[3] = knee_angle_deg;
     let q = LegPosture::from_degrees(deg);
@@ -45,7 +57,10 @@ pub fn knee_capacity(model: &Model, ws: &mut Workspace, knee_angle_deg: f64, act
     let c = g.moment_arms.transpose();
     let mut d = DVector::zeros(N_COORD);
     d[3] = action.sign();
-    let others: Vec<usize> = (0..N_COORD).filter(|&k| k != 3).collect();
+    let others: Vec<usize> = match ankle {
+        AnkleIn::Held => vec![0, 1, 2, 4, 5],
+        AnkleIn::Muscles => vec![0, 1, 2],
+    };
     let mut s = DMatrix::zeros(N_COORD, others.len());
     for (j, &k) in others.iter().enumerate() {
         s[(k, j)] = 1.0;

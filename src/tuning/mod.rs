@@ -23,7 +23,7 @@
 //! whether it is at the level: `at_max_level` when its activation is within
 //! [`AT_LEVEL_REL_TOL`] of beta.
 //!
-//! A channel whose muscle is idle in its trial (activation <= [`IDLE_ACTIVATION`]; AL in the
+//! A channel whose muscle is idle in its trial (activation <= [`IDLE_REL`] x beta; AL in the
 //! knee flexion test of subjects 6, 9 and 10) is reported with `used: false` and left out of
 //! its group's factor, with a warning (its ratio 0 would zero the group's strength).
 //!
@@ -64,10 +64,12 @@ pub const GROUP_CHANNELS: [(Group, &[&str]); 4] = [
 /// A channel is at the min/max level when its activation >= beta * (1 - AT_LEVEL_REL_TOL).
 pub const AT_LEVEL_REL_TOL: f64 = 1e-4;
 
-/// A channel whose model activation is at most this is idle in its trial (e.g. AdductorLongus in
-/// the knee flexion test, where the rig holds the hip): its ratio would be 0, a group factor of 0
-/// would remove the group's strength, so it is reported but left out of the group factor, with a warning.
-pub const IDLE_ACTIVATION: f64 = 1e-6;
+/// A channel whose model activation is at most this fraction of its trial's level beta is idle
+/// in the trial (e.g. AdductorLongus in the knee flexion test, where the rig holds the hip; the
+/// solver leaves such muscles at 0 or at round-off, ~1e-5 of beta): its ratio would be about 0, and
+/// a group factor near 0 would remove the group's strength, so it is reported but left out of the
+/// group factor, with a warning.
+pub const IDLE_REL: f64 = 1e-3;
 
 /// One channel's `emg_max` entry as given (each part may be missing or bad: checked when tuning).
 #[derive(Clone, Debug, PartialEq)]
@@ -292,11 +294,12 @@ pub fn tune(base: &Model, input: &TuningInput) -> Result<TuningResult, FieldErro
                 (m.to_string(), leg.recruitment.activations[i])
             })
             .collect();
-        let used = model_activation > IDLE_ACTIVATION;
+        let used = model_activation > IDLE_REL * beta;
         if !used {
             warnings.push(format!(
-                "{ch}: the model's {} is idle in the trial {test} (activation {model_activation:.1e}; the trial's level is {beta:.3}); ratio 0 left out of the {} factor",
+                "{ch}: the model's {} is idle in the trial {test} (activation {model_activation:.1e}; the trial's level is {beta:.3}); its ratio {:.1e} is left out of the {} factor",
                 channel_muscles(ch).expect("tuning channels have model muscles").join(", "),
+                model_activation / measured,
                 group_of(ch).expect("every tuning channel is in a group").name()
             ));
         }

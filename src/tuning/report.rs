@@ -4,7 +4,7 @@
 //! Writes `TUNING.md`, `tuning.json` and SVG figures into a directory;
 //! progress goes to stderr. Deterministic: no times or dates in the files.
 
-use super::capacity::{baseline_strengths, knee_capacity, KneeAction};
+use super::capacity::{baseline_strengths, knee_capacity, AnkleIn, KneeAction};
 use super::mvc::BeltPositions;
 use super::{parse_input, tune, TuningResult, GROUP_CHANNELS, TUNING_CHANNELS};
 use crate::geometry::Workspace;
@@ -45,6 +45,18 @@ pub struct SubjectTuning {
     pub sensitivity: Vec<Vec<(Group, f64)>>,
 }
 
+/// Knee moment capacity at one knee angle, N m at activation 1.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct CapacityRow {
+    pub knee_angle_deg: f64,
+    /// Ankle and subtalar held by supports.
+    pub extension_ankle_held: f64,
+    pub flexion_ankle_held: f64,
+    /// Ankle and subtalar the muscles' (MVC test conditions).
+    pub extension_mvc: f64,
+    pub flexion_mvc: f64,
+}
+
 /// The report's headline numbers.
 #[derive(Clone, Debug)]
 pub struct ReportSummary {
@@ -53,8 +65,8 @@ pub struct ReportSummary {
     pub correlation: Vec<(Group, f64)>,
     /// Per group: mean factor (ours, Table 4-2).
     pub mean_factors: Vec<(Group, f64, f64)>,
-    /// (knee angle deg, extension N m, flexion N m) at activation 1, Table A1 strengths.
-    pub capacity: Vec<(f64, f64, f64)>,
+    /// Knee capacity of the unscaled leg at activation 1, Table A1 strengths, against knee angle.
+    pub capacity: Vec<CapacityRow>,
     /// Capacities the study implies for AnyBody's leg at the MVC posture (extension, flexion), N m, and the subject counts.
     pub implied_capacity: (f64, usize, f64, usize),
     pub files: Vec<PathBuf>,
@@ -125,9 +137,14 @@ pub fn write(model: &Model, subjects_dir: &Path, out_dir: &Path) -> Result<Repor
     let strengths = baseline_strengths(model);
     let mut capacity = Vec::new();
     for k in capacity_angles() {
-        let e = knee_capacity(model, &mut ws, k, KneeAction::Extension, &strengths).map_err(ReportError::Capacity)?;
-        let f = knee_capacity(model, &mut ws, k, KneeAction::Flexion, &strengths).map_err(ReportError::Capacity)?;
-        capacity.push((k, e, f));
+        let mut c = |a, ankle| knee_capacity(model, &mut ws, k, a, ankle, &strengths).map_err(ReportError::Capacity);
+        capacity.push(CapacityRow {
+            knee_angle_deg: k,
+            extension_ankle_held: c(KneeAction::Extension, AnkleIn::Held)?,
+            flexion_ankle_held: c(KneeAction::Flexion, AnkleIn::Held)?,
+            extension_mvc: c(KneeAction::Extension, AnkleIn::Muscles)?,
+            flexion_mvc: c(KneeAction::Flexion, AnkleIn::Muscles)?,
+        });
     }
     let correlation: Vec<(Group, f64)> = GROUP_CHANNELS
         .iter()
@@ -233,16 +250,16 @@ fn plot_factors(subjects: &[SubjectTuning], path: &Path) -> Result<(), ReportErr
             .label(group_title(*g))
             .legend(move |(x, y)| Circle::new((x + 10, y), 4, c.filled()));
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE.mix(0.9)).border_style(BLACK).draw().map_err(|e| pe(e.to_string()))?;
+    chart.configure_series_labels().position(SeriesLabelPosition::LowerRight).background_style(WHITE.mix(0.9)).border_style(BLACK).draw().map_err(|e| pe(e.to_string()))?;
     root.present().map_err(|e| pe(e.to_string()))?;
     Ok(())
 }
 
-fn plot_capacity(cap: &[(f64, f64, f64)], implied: (f64, usize, f64, usize), path: &Path) -> Result<(), ReportError> {
+fn plot_capacity(cap: &[CapacityRow], implied: (f64, usize, f64, usize), path: &Path) -> Result<(), ReportError> {
     let pe = plot_err(path);
     let root = SVGBackend::new(path, (760, 560)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| pe(e.to_string()))?;
-    let ymax = cap.iter().map(|c| c.1.max(c.2)).fold(implied.0.max(implied.2), f64::max) * 1.1;
+    let ymax = cap.iter().map(|c| c.extension_ankle_held.max(c.extension_mvc)).fold(implied.0.max(implied.2), f64::max) * 1.15;
     let mut chart = ChartBuilder::on(&root)
         .caption("Knee moment capacity at activation 1 (Table A1 strengths)", ("sans-serif", 20))
         .margin(15)
@@ -251,10 +268,18 @@ fn plot_capacity(cap: &[(f64, f64, f64)], implied: (f64, usize, f64, usize), pat
         .build_cartesian_2d(25f64..115f64, 0f64..ymax)
         .map_err(|e| pe(e.to_string()))?;
     chart.configure_mesh().x_desc("knee flexion, deg (knee_angle = -x)").y_desc("moment, N m").draw().map_err(|e| pe(e.to_string()))?;
-    for (i, (name, sel)) in [("gait2392 extension", 1usize), ("gait2392 flexion", 2)].into_iter().enumerate() {
+    type Sel = fn(&CapacityRow) -> f64;
+    let lines: [(&str, usize, bool, Sel); 4] = [
+        ("gait2392 extension, ankle muscles' (MVC)", 0, false, |r| r.extension_mvc),
+        ("gait2392 flexion, ankle muscles' (MVC)", 1, false, |r| r.flexion_mvc),
+        ("gait2392 extension, ankle held", 0, true, |r| r.extension_ankle_held),
+        ("gait2392 flexion, ankle held", 1, true, |r| r.flexion_ankle_held),
+    ];
+    for (name, i, dashed, sel) in lines {
         let c = colour(i);
-        let pts: Vec<(f64, f64)> = cap.iter().map(|r| (-r.0, if sel == 1 { r.1 } else { r.2 })).collect();
-        chart.draw_series(LineSeries::new(pts, c.stroke_width(2))).map_err(|e| pe(e.to_string()))?.label(name).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        let style = if dashed { c.mix(0.5).stroke_width(1) } else { c.stroke_width(2) };
+        let pts: Vec<(f64, f64)> = cap.iter().map(|r| (-r.knee_angle_deg, sel(r))).collect();
+        chart.draw_series(LineSeries::new(pts, style)).map_err(|e| pe(e.to_string()))?.label(name).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
     }
     for (i, (name, v)) in [("implied by the study, extension", implied.0), ("implied by the study, flexion", implied.2)].into_iter().enumerate() {
         let c = colour(i);
@@ -264,7 +289,7 @@ fn plot_capacity(cap: &[(f64, f64, f64)], implied: (f64, usize, f64, usize), pat
             .label(name)
             .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 6, c.filled()));
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).background_style(WHITE.mix(0.9)).border_style(BLACK).draw().map_err(|e| pe(e.to_string()))?;
+    chart.configure_series_labels().position(SeriesLabelPosition::LowerLeft).background_style(WHITE.mix(0.9)).border_style(BLACK).draw().map_err(|e| pe(e.to_string()))?;
     root.present().map_err(|e| pe(e.to_string()))?;
     Ok(())
 }
@@ -289,7 +314,7 @@ fn plot_sensitivity(subjects: &[SubjectTuning], path: &Path) -> Result<(), Repor
         chart.draw_series(LineSeries::new(pts.clone(), c.stroke_width(2))).map_err(|e| pe(e.to_string()))?.label(group_title(*g)).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
         chart.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, c.filled()))).map_err(|e| pe(e.to_string()))?;
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).background_style(WHITE.mix(0.9)).border_style(BLACK).draw().map_err(|e| pe(e.to_string()))?;
+    chart.configure_series_labels().position(SeriesLabelPosition::LowerRight).background_style(WHITE.mix(0.9)).border_style(BLACK).draw().map_err(|e| pe(e.to_string()))?;
     root.present().map_err(|e| pe(e.to_string()))?;
     Ok(())
 }
@@ -351,7 +376,7 @@ fn markdown(r: &ReportSummary) -> String {
         let _ = writeln!(m, "| {} | {:.3} | {:.3} | {:.3} | {:.2} |", g.name(), rr, ours, theirs, ours / theirs);
     }
     let _ = writeln!(m, "\n![factors vs Table 4-2](factors_vs_table_4_2.svg)\n");
-    let _ = writeln!(m, "The mean factors are larger than the study's because gait2392's knee muscles have less moment capacity per unit activation than AnyBody's leg (see *Knee capacity* below): the same subject force needs a higher activation, so the ratio is higher. The ranking of subjects (the correlation) is what the tuning transfers.\n");
+    let _ = writeln!(m, "The mean knee factors are larger than the study's because gait2392's knee muscles have less moment capacity per unit activation than AnyBody's leg (see *Knee capacity* below): the same subject force needs a higher activation, so the ratio is higher. The ranking of subjects (the correlation) is what the tuning transfers. The hip groups follow Table 4-2 less closely: in gait2392 at 90 deg hip flexion the hip abduction test needs high levels (beta up to about 3.6; GluteusMedius1 and GluteusMaximus3 idle, so the strength-weighted GMED and GMAX activations sit below beta), and hip channels whose trial is a knee test or a braking trial can be idle (listed under Warnings; a group left without channels is 1.0). The hip capacities are not analysed here.\n");
     let _ = writeln!(m, "| subject | knee_flexors | Table 4-2 | knee_extensors | Table 4-2 | hip_abductors | Table 4-2 | hip_adductors | Table 4-2 |");
     let _ = writeln!(m, "|---|---|---|---|---|---|---|---|---|");
     for s in &r.subjects {
@@ -414,16 +439,26 @@ fn markdown(r: &ReportSummary) -> String {
     let _ = writeln!(m, "![belt sensitivity](belt_sensitivity.svg)\n");
 
     let _ = writeln!(m, "## Knee capacity\n");
-    let _ = writeln!(m, "The largest knee moment the unscaled gait2392 leg's muscles hold at activation 1 with Table A1 strengths: min/max with a 1 N m demand on knee_angle alone, every other coordinate supported, capacity = 1/beta. Posture as the MVC tests except the knee.\n");
-    let _ = writeln!(m, "| knee_angle (deg) | extension (N m) | flexion (N m) |");
-    let _ = writeln!(m, "|---|---|---|");
-    for (k, e, f) in &r.capacity {
-        let _ = writeln!(m, "| {k:.0} | {e:.1} | {f:.1} |");
+    let _ = writeln!(m, "The largest knee moment the unscaled gait2392 leg's muscles hold at activation 1 with Table A1 strengths: min/max with a 1 N m demand on knee_angle alone, capacity = 1/beta; posture as the MVC tests except the knee; the hip coordinates held by supports. *MVC*: ankle and subtalar are the muscles' with zero demand, as in the tuning's MVC tests (gastrocnemius's ankle moment must then be balanced); *ankle held*: they are supported too (the pure knee capacity).\n");
+    let _ = writeln!(m, "| knee_angle (deg) | extension, MVC (N m) | flexion, MVC (N m) | extension, ankle held (N m) | flexion, ankle held (N m) |");
+    let _ = writeln!(m, "|---|---|---|---|---|");
+    for c in &r.capacity {
+        let _ = writeln!(m, "| {:.0} | {:.1} | {:.1} | {:.1} | {:.1} |", c.knee_angle_deg, c.extension_mvc, c.flexion_mvc, c.extension_ankle_held, c.flexion_ankle_held);
     }
-    let at90 = r.capacity.iter().find(|c| c.0 == -90.0).copied().unwrap_or((f64::NAN, f64::NAN, f64::NAN));
+    let nan = CapacityRow { knee_angle_deg: -90.0, extension_ankle_held: f64::NAN, flexion_ankle_held: f64::NAN, extension_mvc: f64::NAN, flexion_mvc: f64::NAN };
+    let at90 = r.capacity.iter().find(|c| c.knee_angle_deg == -90.0).copied().unwrap_or(nan);
     let (ie, ne, iflex, nf) = r.implied_capacity;
-    let _ = writeln!(m, "\nAt knee 90 deg: gait2392 **{:.0} N m extension, {:.0} N m flexion**. What the study implies for AnyBody's leg: the knee moment each subject's MVC force demands (our belt geometry, scaled leg, gravity) divided by Appendix D's model activation for RF in knee extension ({ne} subjects) and BFLH in knee flexion ({nf} subjects): **{ie:.0} N m extension, {iflex:.0} N m flexion** (mean of the subjects' per-unit-activation moments, at the subjects' scale). The same estimate on our side (demand over the trial's beta) gives {:.0} and {:.0} N m. The capacity ratio, study over gait2392, {:.2} for extension and {:.2} for flexion, is what the mean factors above inherit.\n",
-        at90.1, at90.2, ours_implied(&r.subjects, "knee_extension"), ours_implied(&r.subjects, "knee_flexion"), ie / at90.1, iflex / at90.2);
+    let (oe, of) = (ours_implied(&r.subjects, "knee_extension"), ours_implied(&r.subjects, "knee_flexion"));
+    let _ = writeln!(m, "\nAt knee 90 deg, unscaled leg: **{:.0} N m extension, {:.0} N m flexion** under the MVC conditions ({:.0} and {:.0} N m with the ankle held).\n", at90.extension_mvc, at90.flexion_mvc, at90.extension_ankle_held, at90.flexion_ankle_held);
+    let _ = writeln!(m, "Like for like with the study: the knee moment each subject's MVC force demands (our belt geometry on the subject-scaled leg, gravity included) per unit of model activation. For AnyBody that activation is Appendix D's model value for RF where RF's trial is knee extension ({ne} subjects) and for BFLH in knee flexion ({nf} subjects); for gait2392 it is our trial's level beta (all 12 subjects).\n");
+    let _ = writeln!(m, "| | extension (N m) | flexion (N m) |");
+    let _ = writeln!(m, "|---|---|---|");
+    let _ = writeln!(m, "| AnyBody leg, implied by Table 3-5 and Appendix D | {ie:.0} | {iflex:.0} |");
+    let _ = writeln!(m, "| gait2392, MVC trials (subject scale) | {oe:.0} | {of:.0} |");
+    let _ = writeln!(m, "| ratio AnyBody / gait2392 | {:.2} | {:.2} |\n", ie / oe, iflex / of);
+    let _ = writeln!(m, "These capacity ratios are what the mean knee factors inherit (legforce / study: knee extensors {:.2}, knee flexors {:.2}, see above). The tuning does not try to remove them: the belts and strengths are not adjusted to the table.\n",
+        r.mean_factors.iter().find(|x| x.0 == Group::KneeExtensors).map(|x| x.1 / x.2).unwrap_or(f64::NAN),
+        r.mean_factors.iter().find(|x| x.0 == Group::KneeFlexors).map(|x| x.1 / x.2).unwrap_or(f64::NAN));
     let _ = writeln!(m, "![knee capacity](knee_capacity.svg)\n");
     let _ = writeln!(m, "Files: [tuning.json](tuning.json) (all numbers), [factors_vs_table_4_2.svg](factors_vs_table_4_2.svg), [knee_capacity.svg](knee_capacity.svg), [belt_sensitivity.svg](belt_sensitivity.svg).");
     m
@@ -451,7 +486,8 @@ fn summary_json(r: &ReportSummary) -> Value {
         "subjects": subjects,
         "correlation": Value::Object(r.correlation.iter().map(|(g, v)| (g.name().to_string(), json!(v))).collect()),
         "mean_factors": Value::Object(r.mean_factors.iter().map(|(g, o, t)| (g.name().to_string(), json!({"legforce": o, "table_4_2": t}))).collect()),
-        "knee_capacity_Nm": r.capacity.iter().map(|(k, e, f)| json!({"knee_angle_deg": k, "extension": e, "flexion": f})).collect::<Vec<_>>(),
+        "knee_capacity_Nm": r.capacity.iter().map(|c| json!({"knee_angle_deg": c.knee_angle_deg, "extension_mvc": c.extension_mvc, "flexion_mvc": c.flexion_mvc, "extension_ankle_held": c.extension_ankle_held, "flexion_ankle_held": c.flexion_ankle_held})).collect::<Vec<_>>(),
+        "gait2392_mvc_trials_capacity_Nm": {"extension": ours_implied(&r.subjects, "knee_extension"), "flexion": ours_implied(&r.subjects, "knee_flexion")},
         "implied_anybody_capacity_Nm": {"extension": r.implied_capacity.0, "extension_subjects": r.implied_capacity.1, "flexion": r.implied_capacity.2, "flexion_subjects": r.implied_capacity.3},
     })
 }
