@@ -61,6 +61,15 @@ enum Command {
         #[arg(long)]
         model: Option<PathBuf>,
     },
+    /// Strength factors for one subject from its MVC tests and EMG (subjects/ file in, JSON on stdout).
+    Tune {
+        /// Subject file (subjects/subjectNN.json shape), or - for stdin.
+        #[arg(long)]
+        subject: PathBuf,
+        /// Model directory (default: the embedded musculoskeletal/delp1990).
+        #[arg(long)]
+        model: Option<PathBuf>,
+    },
     /// EMG recordings to activation levels.
     Emg {
         #[command(subcommand)]
@@ -94,6 +103,8 @@ fn main() -> ExitCode {
         Command::Emg { command: EmgCommand::Process { manifest } } => legforce::emg::process_manifest(&manifest)
             .map_err(|e| e.to_string())
             .map(|s| serde_json::to_string_pretty(&s).expect("JSON values serialize")),
+        Command::Tune { subject, model } => cli::load_model(model.as_deref())
+            .and_then(|m| cli::read_input(&subject).and_then(|t| cli::tune::run(&m, &t).map_err(|e| e.to_string()))),
     };
     match result {
         Ok(out) => {
