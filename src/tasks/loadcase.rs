@@ -87,14 +87,21 @@ pub enum SolveError {
 /// min/max is its own (a joint solve would leave the less loaded leg's
 /// answer at the other leg's level).
 pub fn solve(model: &Model, case: &LoadCase, ws: &mut Workspace, settings: &RecruitSettings) -> Result<Solution, SolveError> {
-    let mut legs = Vec::with_capacity(case.legs.len());
+    let mut legs: Vec<LegSolution> = Vec::with_capacity(case.legs.len());
+    let mut solved: Vec<(RecruitmentProblem, Recruitment)> = Vec::new();
     for leg in &case.legs {
-        legs.push(solve_leg(model, case, leg, ws, settings)?);
+        legs.push(solve_leg(model, case, leg, ws, settings, &mut solved)?);
     }
     Ok(Solution { legs, criterion: case.criterion })
 }
 
-fn solve_leg(model: &Model, case: &LoadCase, leg: &LegCase, ws: &mut Workspace, settings: &RecruitSettings) -> Result<LegSolution, SolveError> {
+/// The same numbers as an earlier leg's problem (two-foot bracing of a
+/// mirror-symmetric model): the solver is deterministic, so its answer is reused.
+fn same_problem(a: &RecruitmentProblem, b: &RecruitmentProblem) -> bool {
+    a.moment_arms == b.moment_arms && a.demand == b.demand && a.strengths == b.strengths && a.lower == b.lower && a.upper == b.upper && a.supports == b.supports && a.criterion == b.criterion
+}
+
+fn solve_leg(model: &Model, case: &LoadCase, leg: &LegCase, ws: &mut Workspace, settings: &RecruitSettings, solved: &mut Vec<(RecruitmentProblem, Recruitment)>) -> Result<LegSolution, SolveError> {
     let t0 = std::time::Instant::now();
     forward_kinematics(model, ws, leg.side, &leg.posture, &case.pelvis);
     let q_ext = generalized_forces(model, ws, leg.side, &leg.loads, case.gravity);
@@ -115,7 +122,21 @@ fn solve_leg(model: &Model, case: &LoadCase, leg: &LegCase, ws: &mut Workspace, 
         .with_bounds(leg.lower.clone().map(DVector::from_vec), leg.upper.clone().map(DVector::from_vec))
         .with_names(model.muscle_names.clone(), LEG_COORDINATES.iter().map(|c| c.to_string()).collect());
     let side = leg.side.name();
-    let r = recruit::solve(&problem, settings).map_err(|e| SolveError::Problem(e.to_string()))?;
+    let r = match solved.iter().find(|(p, _)| same_problem(p, &problem)) {
+        Some((_, r)) => {
+            // Reported as no work done: the time and iterations were spent on the first leg.
+            let mut r = r.clone();
+            r.solve_time_us = 0;
+            r.iterations = 0;
+            r.stages.clear();
+            r
+        }
+        None => {
+            let r = recruit::solve(&problem, settings).map_err(|e| SolveError::Problem(e.to_string()))?;
+            solved.push((problem, r.clone()));
+            r
+        }
+    };
     match &r.status {
         RecruitStatus::Solved => {}
         RecruitStatus::Infeasible { reason } => return Err(SolveError::Infeasible { side, reason: reason.clone() }),

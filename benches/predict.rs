@@ -1,0 +1,49 @@
+//! One-leg and two-leg predictions, every stage included, and their parts:
+//! request parsing with subject scaling, geometry (kinematics, lengths,
+//! moment arms, load Jacobians), and the recruitment solves alone.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use legforce::geometry::Workspace;
+use legforce::model::Model;
+use legforce::recruit::RecruitSettings;
+use legforce::tasks::{predict_value, request, solve};
+use serde_json::{json, Value};
+use std::hint::black_box;
+
+fn request_for(task: &str) -> Value {
+    json!({
+        "subject": {"mass_kg": 74.4, "stature_cm": 178.4, "hip_to_hip_cm": 16.7, "femur_cm": 42.8, "leg_cm": 41.2},
+        "strength": {"groups": {"knee_flexors": 0.6225, "knee_extensors": 0.561, "hip_abductors": 0.554, "hip_adductors": 0.593}},
+        "task": task,
+        "posture": {"convention": "seed", "hip_flexion": 115.4, "hip_abduction": 95.1, "knee": 125.8, "ankle": 76.5},
+        "pedal": {"force_x_N": 564.6, "force_y_N": 366.9, "torque_z_Nm": 33.2},
+        "criterion": "minmax"
+    })
+}
+
+fn bench(c: &mut Criterion) {
+    let model = Model::embedded();
+    let one = request_for("one_foot_braking");
+    let two = request_for("two_foot_bracing");
+    c.bench_function("predict/one_leg_minmax", |b| b.iter(|| black_box(predict_value(&model, black_box(&one)).unwrap())));
+    c.bench_function("predict/two_legs_minmax", |b| b.iter(|| black_box(predict_value(&model, black_box(&two)).unwrap())));
+    let mut lex = one.clone();
+    lex["criterion"] = json!("minmax_lexicographic");
+    c.bench_function("predict/one_leg_lexicographic", |b| b.iter(|| black_box(predict_value(&model, black_box(&lex)).unwrap())));
+    c.bench_function("stage/parse_and_scale", |b| b.iter(|| black_box(request::parse(black_box(&one), &model).unwrap())));
+    let (req, scaled) = request::parse(&one, &model).unwrap();
+    let mut ws = Workspace::new(&scaled);
+    let leg = &req.case.legs[0];
+    c.bench_function("stage/geometry_and_loads", |b| {
+        b.iter(|| {
+            legforce::geometry::forward_kinematics(&scaled, &mut ws, leg.side, &leg.posture, &req.case.pelvis);
+            let q = legforce::geometry::statics::generalized_forces(&scaled, &ws, leg.side, &leg.loads, true);
+            let g = legforce::geometry::muscles::muscle_geometry_at_current_pose(&scaled, &mut ws, leg.side, &leg.posture);
+            black_box((q, g.moment_arms[(0, 4)]))
+        })
+    });
+    c.bench_function("stage/solve_whole_case", |b| b.iter(|| black_box(solve(&scaled, &req.case, &mut ws, &RecruitSettings::default()).unwrap())));
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
