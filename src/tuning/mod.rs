@@ -35,6 +35,7 @@
 //! Deterministic: the same input gives the identical output.
 
 pub mod capacity;
+pub mod from_session;
 pub mod mvc;
 pub mod report;
 

@@ -1,0 +1,101 @@
+//! A processed EMG session drives strength tuning end to end: synthetic CSV
+//! recordings of the six MVC tests -> `emg::process_manifest` -> tuning input
+//! -> `tuning::tune_value`, checked against tuning the same facts entered by hand.
+
+use legforce::model::Model;
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+use std::path::Path;
+
+const CHANNELS: [&str; 12] = ["MG", "LG", "SOL", "TA", "RF", "VL", "VM", "AL", "BFLH", "BFSH", "GMED", "GMAX"];
+
+/// The MVC test in which each channel is designed to peak.
+fn peak_test(ch: &str) -> &'static str {
+    match ch {
+        "RF" | "VL" | "VM" => "knee_extension",
+        "BFLH" | "BFSH" | "MG" | "LG" => "knee_flexion",
+        "AL" => "hip_adduction",
+        "GMED" => "hip_abduction",
+        "GMAX" => "hip_extension",
+        _ => "hip_flexion",
+    }
+}
+
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// 6 s at 1 kHz: a force trapezoid to `force` N and 12 EMG channels of band-limited noise following it.
+fn recording(path: &Path, test: &str, force: f64, rng: &mut Lcg) {
+    let fs = 1000.0;
+    let n = 6000;
+    let envelope = |t: f64| ((t - 0.5) / 1.5).clamp(0.0, 1.0).min(((5.5 - t) / 1.5).clamp(0.0, 1.0));
+    let tones: Vec<Vec<(f64, f64)>> = CHANNELS.iter().map(|_| (0..12).map(|k| (60.0 + 18.0 * k as f64 + 5.0 * rng.next(), 2.0 * std::f64::consts::PI * rng.next())).collect()).collect();
+    let mut csv = String::from("time_s");
+    for ch in CHANNELS {
+        write!(csv, ",{ch}").unwrap();
+    }
+    csv.push_str(",Fx\n");
+    for i in 0..n {
+        let t = i as f64 / fs;
+        write!(csv, "{t:.4}").unwrap();
+        let e = envelope(t);
+        for (c, ch) in CHANNELS.iter().enumerate() {
+            let amp = if peak_test(ch) == test { 1e-3 } else { 0.3e-3 };
+            let x: f64 = tones[c].iter().map(|(f, p)| (2.0 * std::f64::consts::PI * f * t + p).sin()).sum::<f64>() / 12f64.sqrt();
+            write!(csv, ",{:.9e}", amp * (0.05 + e) * x).unwrap();
+        }
+        writeln!(csv, ",{:.6}", force * e + 2.0).unwrap();
+    }
+    std::fs::write(path, csv).unwrap();
+}
+
+#[test]
+fn a_processed_session_tunes_like_the_same_facts_by_hand() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let subject: Value = serde_json::from_str(&std::fs::read_to_string(root.join("subjects/subject01.json")).unwrap()).unwrap();
+    let dir = std::env::temp_dir().join(format!("legforce-emg-tuning-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut rng = Lcg(2026);
+    let tests = ["knee_flexion", "knee_extension", "hip_flexion", "hip_extension", "hip_abduction", "hip_adduction"];
+    let mut recordings = Vec::new();
+    for test in tests {
+        let force = subject["mvc_forces_N"][test].as_f64().unwrap();
+        let file = format!("{test}_1.csv");
+        recording(&dir.join(&file), test, force, &mut rng);
+        recordings.push(json!({"file": file, "test": test, "repetition": 1}));
+    }
+    let channels: serde_json::Map<String, Value> = CHANNELS.iter().map(|c| (c.to_string(), json!(c))).chain([("Fx".to_string(), json!("force"))]).collect();
+    let manifest = json!({"session_date": "2026-01-31", "channels": channels, "recordings": recordings});
+    std::fs::write(dir.join("manifest.json"), manifest.to_string()).unwrap();
+
+    let session = serde_json::to_value(legforce::emg::process_manifest(&dir.join("manifest.json")).unwrap()).unwrap();
+    for ch in CHANNELS {
+        assert_eq!(session["channel_max"][ch]["test"], peak_test(ch), "{ch} peaks where designed");
+    }
+    let input = legforce::tuning::from_session::tuning_input(&subject, &session).unwrap();
+    for test in tests {
+        let (measured, designed) = (input["mvc_forces_N"][test].as_f64().unwrap(), subject["mvc_forces_N"][test].as_f64().unwrap());
+        assert!((measured - designed - 2.0).abs() < 1e-6 * designed, "{test}: hold-window force {measured} vs {designed} + 2 N baseline");
+    }
+    let model = Model::embedded();
+    let from_emg = legforce::tuning::tune_value(&model, &input).unwrap();
+
+    let mut by_hand = subject.clone();
+    by_hand["mvc_forces_N"] = input["mvc_forces_N"].clone();
+    for ch in ["RF", "VL", "VM", "AL", "BFLH", "BFSH", "GMED", "GMAX"] {
+        by_hand["emg_max"][ch] = json!({"test": peak_test(ch), "activation": 1.0});
+    }
+    let expected = legforce::tuning::tune_value(&model, &by_hand).unwrap();
+    assert_eq!(from_emg["group_factors"], expected["group_factors"]);
+    assert_eq!(from_emg["channels"], expected["channels"]);
+    for g in ["knee_flexors", "knee_extensors", "hip_abductors", "hip_adductors"] {
+        let f = from_emg["group_factors"][g].as_f64().unwrap();
+        assert!(f.is_finite() && f > 0.0, "{g}: {f}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
