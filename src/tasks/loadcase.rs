@@ -6,7 +6,7 @@ use crate::geometry::statics::{generalized_forces, joint_reactions, JointReactio
 use crate::geometry::{forward_kinematics, muscles::muscle_geometry_at_current_pose, LegPosture, Workspace};
 use crate::model::{Model, Side, LEG_COORDINATES, N_COORD};
 use crate::recruit::{self, Criterion, RecruitSettings, RecruitStatus, Recruitment, RecruitmentProblem};
-use nalgebra::{DMatrix, DVector, Isometry3};
+use nalgebra::{DMatrix, DVector, Isometry3, Vector3};
 
 /// One leg of a load case.
 #[derive(Clone, Debug)]
@@ -18,12 +18,27 @@ pub struct LegCase {
     /// reactions of the environment (seat, footplate, test rig): unknowns
     /// solved with the muscle forces, neither bounded nor penalized.
     pub supports: Vec<usize>,
+    /// Free Cartesian reactions of a footplate at a point of a body instead
+    /// (the alternative to generalized hip supports): a lateral force along
+    /// world Z and moments about world X and Y, unknowns like the supports.
+    pub plate: Option<PlateSupport>,
     /// Strengths of the 35 muscles (Table A1 order), N.
     pub strengths: Vec<f64>,
     /// Activation bounds per muscle (Table A1 order); None = [0, inf).
     pub lower: Option<Vec<f64>>,
     pub upper: Option<Vec<f64>>,
 }
+
+/// Where a footplate's free Cartesian reactions act.
+#[derive(Clone, Debug)]
+pub struct PlateSupport {
+    pub body: crate::model::BodyId,
+    /// Point in the body frame, m.
+    pub point_m: nalgebra::Vector3<f64>,
+}
+
+/// Names of the plate reactions, in column order.
+pub const PLATE_REACTIONS: [&str; 3] = ["force_z_N", "moment_x_Nm", "moment_y_Nm"];
 
 /// A whole load case on one (already scaled) model.
 #[derive(Clone, Debug)]
@@ -45,6 +60,8 @@ pub struct LegSolution {
     pub muscle_moments: [f64; N_COORD],
     /// Reactions of the supports, N m, with their coordinate indices.
     pub supports: Vec<(usize, f64)>,
+    /// Plate reactions (N, N m) in [`PLATE_REACTIONS`] order, when the case has a plate.
+    pub plate: Option<[f64; 3]>,
     /// Joint forces, world frame, N: all forces, and muscle tension alone.
     pub reactions: JointReactions,
     pub muscle_reactions: JointReactions,
@@ -112,9 +129,21 @@ fn solve_leg(model: &Model, case: &LoadCase, leg: &LegCase, ws: &mut Workspace, 
     let n = lengths.len();
     let c = moment_arms.transpose();
     let d = DVector::from_iterator(N_COORD, q_ext.iter().map(|q| -q));
-    let mut s = DMatrix::zeros(N_COORD, leg.supports.len());
+    let n_plate = if leg.plate.is_some() { 3 } else { 0 };
+    let mut s = DMatrix::zeros(N_COORD, leg.supports.len() + n_plate);
     for (j, &k) in leg.supports.iter().enumerate() {
         s[(k, j)] = 1.0;
+    }
+    if let Some(plate) = &leg.plate {
+        // Each unit plate reaction's generalized force (its Jacobian-transpose column).
+        let unit = |f: Vector3<f64>, m: Vector3<f64>| Load { body: plate.body, point_m: plate.point_m, force_n: f, moment_nm: m };
+        let units = [unit(Vector3::z(), Vector3::zeros()), unit(Vector3::zeros(), Vector3::x()), unit(Vector3::zeros(), Vector3::y())];
+        for (j, u) in units.iter().enumerate() {
+            let col = generalized_forces(model, ws, leg.side, std::slice::from_ref(u), false);
+            for k in 0..N_COORD {
+                s[(k, leg.supports.len() + j)] = col[k];
+            }
+        }
     }
     let problem = RecruitmentProblem::new(c.clone(), d, DVector::from_vec(leg.strengths.clone()))
         .with_criterion(case.criterion)
@@ -146,8 +175,17 @@ fn solve_leg(model: &Model, case: &LoadCase, leg: &LegCase, ws: &mut Workspace, 
     let mut muscle_moments = [0.0; N_COORD];
     muscle_moments.copy_from_slice(produced.as_slice());
     let supports = leg.supports.iter().zip(r.supports.iter()).map(|(&k, &v)| (k, v)).collect();
+    let plate = leg.plate.as_ref().map(|_| {
+        let o = leg.supports.len();
+        [r.supports[o], r.supports[o + 1], r.supports[o + 2]]
+    });
     let forces: Vec<f64> = r.forces.iter().copied().collect();
     debug_assert_eq!(forces.len(), n);
-    let (reactions, muscle_reactions) = joint_reactions(model, ws, leg.side, &leg.posture, &leg.loads, case.gravity, &forces);
-    Ok(LegSolution { side: leg.side, posture: leg.posture, strengths: leg.strengths.clone(), recruitment: r, muscle_moments, supports, reactions, muscle_reactions, lengths, moment_arms, geometry_us })
+    let mut loads = leg.loads.clone();
+    if let (Some(p), Some(v)) = (&leg.plate, plate) {
+        // The plate's lateral force loads the joints too (its moments do not change forces).
+        loads.push(Load { body: p.body, point_m: p.point_m, force_n: Vector3::new(0.0, 0.0, v[0]), moment_nm: Vector3::zeros() });
+    }
+    let (reactions, muscle_reactions) = joint_reactions(model, ws, leg.side, &leg.posture, &loads, case.gravity, &forces);
+    Ok(LegSolution { side: leg.side, posture: leg.posture, strengths: leg.strengths.clone(), recruitment: r, muscle_moments, supports, plate, reactions, muscle_reactions, lengths, moment_arms, geometry_us })
 }

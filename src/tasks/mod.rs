@@ -57,7 +57,7 @@ fn vec3(v: &nalgebra::Vector3<f64>) -> Value {
 /// plus supports_Nm and the muscle-only joint forces.
 pub fn to_json(model: &Model, req: &Request, s: &Solution) -> Value {
     let mut muscles = Vec::new();
-    let (mut moments, mut supports, mut reactions, mut muscle_forces, mut posture) = (Map::new(), Map::new(), Map::new(), Map::new(), Map::new());
+    let (mut moments, mut supports, mut reactions, mut muscle_forces, mut posture, mut plates) = (Map::new(), Map::new(), Map::new(), Map::new(), Map::new(), Map::new());
     let (mut iterations, mut solve_us, mut geometry_us) = (0u32, 0u64, 0u64);
     let mut stages = Vec::new();
     for leg in &s.legs {
@@ -75,6 +75,9 @@ pub fn to_json(model: &Model, req: &Request, s: &Solution) -> Value {
         }
         moments.insert(side.into(), coords(&leg.muscle_moments));
         supports.insert(side.into(), Value::Object(leg.supports.iter().map(|(k, v)| (LEG_COORDINATES[*k].to_string(), json!(v))).collect()));
+        if let Some(p) = leg.plate {
+            plates.insert(side.into(), Value::Object(loadcase::PLATE_REACTIONS.iter().zip(p).map(|(n, v)| (n.to_string(), json!(v))).collect()));
+        }
         reactions.insert(side.into(), json!({"hip": vec3(&leg.reactions.hip), "knee": vec3(&leg.reactions.knee), "ankle": vec3(&leg.reactions.ankle)}));
         muscle_forces.insert(side.into(), json!({"hip": vec3(&leg.muscle_reactions.hip), "knee": vec3(&leg.muscle_reactions.knee), "ankle": vec3(&leg.muscle_reactions.ankle)}));
         posture.insert(side.into(), coords(&leg.posture.0.map(f64::to_degrees)));
@@ -99,6 +102,9 @@ pub fn to_json(model: &Model, req: &Request, s: &Solution) -> Value {
     });
     if let Some(t) = req.task {
         out["task"] = json!(t.name());
+    }
+    if !plates.is_empty() {
+        out["plate_reactions"] = Value::Object(plates);
     }
     if let Some(subj) = &req.subject {
         out["subject"] = json!({"mass_kg": subj.mass_kg, "stature_cm": subj.stature_cm, "segment_lengths_m": subj.segments});

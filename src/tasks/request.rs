@@ -3,7 +3,7 @@
 //! [`Request`]. Every refusal names the field.
 
 use super::conventions::{self, Pedal, SeedPosture, SEATBACK_DEG};
-use super::loadcase::{LegCase, LoadCase};
+use super::loadcase::{LegCase, LoadCase, PlateSupport};
 use crate::cli::moment_arms::parse_posture_deg;
 use crate::geometry::statics::Load;
 use crate::geometry::LegPosture;
@@ -116,7 +116,7 @@ pub fn parse(v: &Value, base: &Model) -> Result<(Request, Model), FieldError> {
         let sides: Vec<Side> = task.feet().iter().map(|f| f.0).collect();
         let postures = parse_posture(input::required(o, "posture", "")?, &model, &sides)?;
         let pedal = parse_pedal(input::required(o, "pedal", "")?)?;
-        let supports = parse_supports(o, &sides)?;
+        let (supports, cartesian) = parse_task_supports(o)?;
         let centre = match input::optional(o, "foot_centre_calcn_m") {
             Some(c) => {
                 let p = vec3(c, "foot_centre_calcn_m")?;
@@ -132,7 +132,11 @@ pub fn parse(v: &Value, base: &Model) -> Result<(Request, Model), FieldError> {
             let mut load = conventions::foot_load(&model, side, &pedal, share);
             // Given for the right foot; the left is its mirror image.
             load.point_m = if side == Side::Left { Vector3::new(centre.x, centre.y, -centre.z) } else { centre };
-            legs.push(leg_case(&model, side, posture, vec![load], supports.clone(), &strength));
+            let mut leg = leg_case(&model, side, posture, vec![load.clone()], supports.clone(), &strength);
+            if cartesian {
+                leg.plate = Some(PlateSupport { body: load.body, point_m: load.point_m });
+            }
+            legs.push(leg);
         }
         (Some(task), conventions::pelvis_pose(seatback), legs)
     } else {
@@ -186,7 +190,18 @@ fn prefix_error(e: FieldError, prefix: &str) -> FieldError {
 }
 
 fn leg_case(model: &Model, side: Side, posture: LegPosture, loads: Vec<Load>, supports: Vec<usize>, strength: &Strength) -> LegCase {
-    LegCase { side, posture, loads, supports, strengths: strength.strengths(model, side), lower: None, upper: None }
+    LegCase { side, posture, loads, supports, plate: None, strengths: strength.strengths(model, side), lower: None, upper: None }
+}
+
+/// Task supports: a list of coordinates (default hip_adduction and hip_rotation),
+/// or `"cartesian"`: free footplate reactions at the foot centre instead
+/// (lateral force, moments about the fore-aft and vertical axes).
+fn parse_task_supports(o: &Map<String, Value>) -> Result<(Vec<usize>, bool), FieldError> {
+    match input::optional(o, "supports") {
+        Some(Value::String(s)) if s == "cartesian" => Ok((Vec::new(), true)),
+        Some(Value::String(s)) => Err(FieldError::new("supports", format!("\"{s}\" is not a support model (expected \"cartesian\" or a list of coordinates)"))),
+        _ => Ok((parse_supports(o, &[])?, false)),
+    }
 }
 
 pub fn parse_subject(v: &Value, field: &str) -> Result<Subject, FieldError> {

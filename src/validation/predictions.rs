@@ -147,7 +147,7 @@ pub fn write(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dyn 
     writeln!(md, "- Hip flexors (N): {}. Sartorius and gracilis are hip flexors too and carry force where the hip flexion demand needs them.\n", hipflex.join("; ")).unwrap();
 
     // Part B: evidence for the conventions.
-    md.push_str(&evidence(model, &average, &factors, &cond, progress)?);
+    md.push_str(&evidence(model, &average, &factors, t44, &cond, progress)?);
 
     // Part D: the 144 trials.
     md.push_str(&trials(model, subjects_dir, out, progress)?);
@@ -166,7 +166,7 @@ fn zero_posture() -> Value {
     json!({"hip_flexion": 0, "hip_adduction": 0, "hip_rotation": 0, "knee_angle": 0, "ankle_angle": 0, "subtalar_angle": 0})
 }
 
-fn evidence(model: &Model, average: &Value, factors: &Value, cond: &dyn Fn(&str) -> Result<Value, String>, progress: &mut dyn FnMut(&str)) -> Result<String, String> {
+fn evidence(model: &Model, average: &Value, factors: &Value, t44: &Value, cond: &dyn Fn(&str) -> Result<Value, String>, progress: &mut dyn FnMut(&str)) -> Result<String, String> {
     let mut md = String::new();
     writeln!(md, "## 2. Evidence for the conventions\n").unwrap();
     // Foot line: the calcaneus X axis (heel to toe) against the horizontal.
@@ -203,6 +203,24 @@ fn evidence(model: &Model, average: &Value, factors: &Value, cond: &dyn Fn(&str)
         writeln!(md, "| {label} | {} |", cells.join(" | ")).unwrap();
     }
     writeln!(md).unwrap();
+    // Supports: generalized hip reactions (adopted) against free Cartesian plate reactions.
+    writeln!(md, "### Supports: hip generalized reactions against Cartesian plate reactions\n\nWhat holds the leg out of the sagittal plane. Adopted: free generalized reactions on hip_adduction and hip_rotation. The alternative (`\"supports\": \"cartesian\"`): free plate reactions at the foot centre (lateral force, moments about the fore-aft and vertical axes). Largest activation; plantarflexors / study; knee extensors / study; tibialis anterior (N):\n").unwrap();
+    writeln!(md, "| supports | {} |\n|---|{}", CONDITIONS.iter().map(|c| c.replace("_max_", " ")).collect::<Vec<_>>().join(" | "), "---|".repeat(6)).unwrap();
+    for (label, sup) in [("hip generalized (adopted)", None), ("Cartesian plate", Some("cartesian"))] {
+        let mut cells = Vec::new();
+        for name in CONDITIONS {
+            progress(&format!("supports {label} {name}"));
+            let mut req = condition_request(average, &cond(name)?, factors, "minmax");
+            if let Some(s) = sup {
+                req["supports"] = json!(s);
+            }
+            let r = predict_value(model, &req).map_err(|e| format!("{name}: {e}"))?;
+            let study = |names: &[&str]| names.iter().map(|n| f(&t44[n]["forces_N"][name])).sum::<f64>();
+            cells.push(format!("{:.2}; {:.2}x; {:.2}x; {:.0}", f(&r["max_activation"]), group_sum(&r, REPORT_GROUPS[0].1) / study(REPORT_GROUPS[0].1), group_sum(&r, REPORT_GROUPS[1].1) / study(REPORT_GROUPS[1].1), force(&r, "right", "TibialisAnterior")));
+        }
+        writeln!(md, "| {label} | {} |", cells.join(" | ")).unwrap();
+    }
+    writeln!(md, "\nWith the plate free to push sideways and twist, the inclined foot lets it take part of the ankle and subtalar moments, which changes the plantarflexor share and recruits tibialis anterior strongly at 90 degrees; the study shows no tibialis anterior, so the hip reactions stay the default.\n").unwrap();
     // Demands: gravity, seatback angle, subtalar.
     writeln!(md, "### Joint demands at 120 degrees and what moves them\n\nMuscle moments (N m) the one-foot 120-degree condition asks for, and the knee-extensor sum (N), under variations that are *not* adopted: they show where the differences from the study come from.\n").unwrap();
     writeln!(md, "| variant | hip_flexion | knee_angle | ankle_angle | subtalar_angle | largest activation | knee extensors (N) | tibialis anterior (N) | peroneus brevis (N) |\n|---|---|---|---|---|---|---|---|---|").unwrap();
