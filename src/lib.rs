@@ -3,10 +3,12 @@
 //! The Delp (1990) leg as OpenSim's gait2392 implements it, scaled to a subject,
 //! with min/max muscle recruitment. SI units inside; OpenSim coordinate signs.
 
+pub mod api;
 pub mod cli;
 pub mod geometry;
 pub mod input;
 pub mod model;
+pub mod store;
 pub mod subjects;
 pub mod tasks;
 pub mod tuning;

@@ -32,6 +32,43 @@ enum Command {
         #[arg(long)]
         model: Option<PathBuf>,
     },
+    /// The HTTP service (API v1) on an embedded SQLite database.
+    Serve {
+        #[arg(long, default_value = "127.0.0.1:8080")]
+        addr: std::net::SocketAddr,
+        /// Database file (default: $LEGFORCE_DB, then ./legforce.db).
+        #[arg(long)]
+        db: Option<PathBuf>,
+        /// Load the study's 12 subjects into an empty database.
+        #[arg(long)]
+        seed_subjects: bool,
+        /// Per-request time limit, seconds.
+        #[arg(long, default_value_t = 60)]
+        request_timeout_secs: u64,
+    },
+    /// Re-tune every subject with a session newer than its current strength profile.
+    Retune {
+        #[arg(long)]
+        db: Option<PathBuf>,
+    },
+    /// API tokens.
+    #[command(subcommand)]
+    Token(TokenCommand),
+    /// Print the service's OpenAPI document (openapi.yaml).
+    Openapi,
+}
+
+#[derive(Subcommand)]
+enum TokenCommand {
+    /// Create a token and print it (only this once; the database keeps its hash).
+    Create {
+        #[arg(long)]
+        scope: String,
+        #[arg(long)]
+        db: Option<PathBuf>,
+        #[arg(long)]
+        label: Option<String>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -40,10 +77,23 @@ fn main() -> ExitCode {
         Command::ImportOsim { osim, map, out } => cli::import_osim::run(&osim, &map, &out),
         Command::MomentArms { input, model } => cli::load_model(model.as_deref())
             .and_then(|m| cli::read_input(&input).and_then(|t| cli::moment_arms::run(&m, &t).map_err(|e| e.to_string()))),
+        Command::Serve { addr, db, seed_subjects, request_timeout_secs } => cli::service::serve(cli::service::ServeOptions {
+            addr,
+            db: cli::service::db_path(db.as_deref()),
+            seed_subjects,
+            request_timeout: std::time::Duration::from_secs(request_timeout_secs),
+        }),
+        Command::Retune { db } => cli::service::retune(&cli::service::db_path(db.as_deref())),
+        Command::Token(TokenCommand::Create { scope, db, label }) => {
+            cli::service::token_create(&cli::service::db_path(db.as_deref()), &scope, label.as_deref())
+        }
+        Command::Openapi => cli::service::openapi(),
     };
     match result {
         Ok(out) => {
-            println!("{out}");
+            if !out.is_empty() {
+                println!("{out}");
+            }
             ExitCode::SUCCESS
         }
         Err(e) => {

@@ -3,6 +3,7 @@
 
 pub mod import_osim;
 pub mod moment_arms;
+pub mod service;
 
 use crate::model::Model;
 use std::path::Path;

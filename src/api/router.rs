@@ -1,0 +1,76 @@
+//! The one route table, and the layers every request passes.
+//!
+//! Scopes (checked by each handler's first extractor, before the body is read):
+//! open: /healthz, /readyz, GET /v1/model; read: every other GET, /metrics, and the
+//! computations that store nothing (predictions, POST /v1/strength-tuning);
+//! write: subject, session and profile changes; admin: POST /v1/tuning-runs.
+
+use super::error::ApiError;
+use super::handlers::{health, model, predictions, sessions, strength, subjects, tuning_runs};
+use super::state::AppState;
+use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
+use axum::http::header;
+use axum::middleware::{self, Next};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use axum::Router;
+use std::time::Instant;
+use tower_http::sensitive_headers::SetSensitiveRequestHeadersLayer;
+use tower_http::trace::TraceLayer;
+
+pub fn app(state: AppState) -> Router {
+    let body_limit = state.limits.body_bytes;
+    Router::new()
+        .route("/healthz", get(health::healthz))
+        .route("/readyz", get(health::readyz))
+        .route("/metrics", get(health::metrics))
+        .route("/v1/model", get(model::get))
+        .route("/v1/subjects", post(subjects::create).get(subjects::list))
+        .route("/v1/subjects/{subject_id}", get(subjects::get).put(subjects::update).delete(subjects::delete))
+        .route("/v1/subjects/{subject_id}/sessions", post(sessions::create).get(sessions::list))
+        .route("/v1/subjects/{subject_id}/sessions/{session_id}", get(sessions::get))
+        .route("/v1/subjects/{subject_id}/strength-tuning", post(strength::tune_subject))
+        .route("/v1/subjects/{subject_id}/strength-profiles", get(strength::list))
+        .route("/v1/subjects/{subject_id}/strength-profiles/current", get(strength::current))
+        .route("/v1/subjects/{subject_id}/strength-profiles/{version}", get(strength::version))
+        .route("/v1/strength-tuning", post(strength::tune_inline))
+        .route("/v1/tuning-runs", post(tuning_runs::create))
+        .route("/v1/tuning-runs/{run_id}", get(tuning_runs::get))
+        .route("/v1/predictions", post(predictions::post))
+        .route("/v1/predictions:batch", post(predictions::batch))
+        .fallback(not_found)
+        .method_not_allowed_fallback(method_not_allowed)
+        .layer(DefaultBodyLimit::max(body_limit))
+        .layer(middleware::from_fn_with_state(state.clone(), timeout))
+        .layer(middleware::from_fn_with_state(state.clone(), track))
+        .layer(TraceLayer::new_for_http())
+        // Marks Authorization as sensitive so no layer prints it (tokens stay out of logs).
+        .layer(SetSensitiveRequestHeadersLayer::new([header::AUTHORIZATION]))
+        .with_state(state)
+}
+
+async fn not_found() -> ApiError {
+    ApiError::NotFound("no such resource".into())
+}
+
+async fn method_not_allowed() -> ApiError {
+    ApiError::MethodNotAllowed
+}
+
+/// The per-request time limit.
+async fn timeout(State(app): State<AppState>, req: Request, next: Next) -> Response {
+    match tokio::time::timeout(app.limits.request_timeout, next.run(req)).await {
+        Ok(r) => r,
+        Err(_) => ApiError::Timeout.into_response(),
+    }
+}
+
+/// Request count and latency by route template and status.
+async fn track(State(app): State<AppState>, req: Request, next: Next) -> Response {
+    let route = req.extensions().get::<MatchedPath>().map_or("(unmatched)".to_string(), |m| m.as_str().to_string());
+    let method = req.method().to_string();
+    let start = Instant::now();
+    let resp = next.run(req).await;
+    app.metrics.observe_request(&method, &route, resp.status().as_u16(), start.elapsed().as_secs_f64());
+    resp
+}

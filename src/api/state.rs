@@ -1,0 +1,79 @@
+//! What every handler shares: the model, the store, the CPU pool's permits, metrics, limits.
+
+use super::error::ApiError;
+use super::metrics::Metrics;
+use crate::model::Model;
+use crate::store::{Store, StoreError};
+use std::sync::Arc;
+use std::time::Duration;
+use tokio::sync::Semaphore;
+
+/// Service limits.
+#[derive(Clone, Debug)]
+pub struct Limits {
+    /// Largest JSON request body, bytes (2 MiB).
+    pub body_bytes: usize,
+    /// Time limit of one request, after which it answers 503 (the solve it started still finishes).
+    pub request_timeout: Duration,
+    /// Most requests in one `POST /v1/predictions:batch`.
+    pub batch_max: usize,
+    /// CPU-heavy calls (predict_value, tune_value) that run at once.
+    pub cpu_workers: usize,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            body_bytes: 2 * 1024 * 1024,
+            request_timeout: Duration::from_secs(60),
+            batch_max: 1000,
+            cpu_workers: std::thread::available_parallelism().map_or(2, |n| n.get()),
+        }
+    }
+}
+
+#[derive(Clone)]
+pub struct AppState {
+    pub model: Arc<Model>,
+    pub store: Arc<dyn Store>,
+    pub metrics: Arc<Metrics>,
+    pub limits: Arc<Limits>,
+    cpu: Arc<Semaphore>,
+}
+
+impl AppState {
+    pub fn new(model: Arc<Model>, store: Arc<dyn Store>, limits: Limits) -> AppState {
+        let cpu = Arc::new(Semaphore::new(limits.cpu_workers.max(1)));
+        AppState { model, store, metrics: Arc::new(Metrics::default()), limits: Arc::new(limits), cpu }
+    }
+
+    /// Runs a store call on the blocking pool.
+    pub async fn db<T, F>(&self, f: F) -> Result<T, ApiError>
+    where
+        T: Send + 'static,
+        F: FnOnce(&dyn Store) -> Result<T, StoreError> + Send + 'static,
+    {
+        let store = self.store.clone();
+        tokio::task::spawn_blocking(move || f(store.as_ref()))
+            .await
+            .map_err(|e| ApiError::Internal(format!("store task: {e}")))?
+            .map_err(ApiError::from)
+    }
+
+    /// Runs a CPU-heavy call off the async workers, at most `cpu_workers` at once,
+    /// so health checks and I/O keep answering while solves run.
+    pub async fn cpu<T, F>(&self, f: F) -> Result<T, ApiError>
+    where
+        T: Send + 'static,
+        F: FnOnce(&Model) -> T + Send + 'static,
+    {
+        let permit = self.cpu.clone().acquire_owned().await.map_err(|_| ApiError::Unavailable("shutting down".into()))?;
+        let model = self.model.clone();
+        tokio::task::spawn_blocking(move || {
+            let _permit = permit;
+            f(&model)
+        })
+        .await
+        .map_err(|e| ApiError::Internal(format!("solver task: {e}")))
+    }
+}

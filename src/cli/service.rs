@@ -1,0 +1,172 @@
+//! `legforce serve`, `legforce retune`, `legforce token create`, `legforce openapi`.
+
+use crate::api::dto::{from_value, SessionInput, SubjectInput};
+use crate::api::extract::{hex, token_hash};
+use crate::api::{self, tuning, AppState, Limits};
+use crate::model::Model;
+use crate::store::sqlite::SqliteStore;
+use crate::store::{Scope, Store};
+use serde_json::{json, Map, Value};
+use std::io::Write;
+use std::net::SocketAddr;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Duration;
+
+/// `--db`, else `$LEGFORCE_DB`, else `./legforce.db`.
+pub fn db_path(arg: Option<&Path>) -> PathBuf {
+    arg.map(Path::to_path_buf)
+        .or_else(|| std::env::var_os("LEGFORCE_DB").filter(|v| !v.is_empty()).map(PathBuf::from))
+        .unwrap_or_else(|| PathBuf::from("legforce.db"))
+}
+
+pub fn open_store(db: &Path) -> Result<SqliteStore, String> {
+    SqliteStore::open(db).map_err(|e| format!("{}: {e}", db.display()))
+}
+
+fn init_tracing() {
+    let filter = tracing_subscriber::EnvFilter::try_from_env("LEGFORCE_LOG")
+        .or_else(|_| tracing_subscriber::EnvFilter::try_from_default_env())
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=info"));
+    let _ = tracing_subscriber::fmt().with_env_filter(filter).with_writer(std::io::stderr).try_init();
+}
+
+pub struct ServeOptions {
+    pub addr: SocketAddr,
+    pub db: PathBuf,
+    pub seed_subjects: bool,
+    pub request_timeout: Duration,
+}
+
+/// Runs the service until SIGTERM / ctrl-c. Prints `listening on ADDR` on stdout once bound.
+pub fn serve(opts: ServeOptions) -> Result<String, String> {
+    init_tracing();
+    let store = open_store(&opts.db)?;
+    let interrupted = store.interrupt_stale_runs().map_err(|e| e.to_string())?;
+    if interrupted > 0 {
+        tracing::warn!(interrupted, "tuning runs left running by a stopped process marked interrupted (re-run POST /v1/tuning-runs or legforce retune)");
+    }
+    if opts.seed_subjects {
+        let msg = seed_subjects(&store)?;
+        tracing::info!("{msg}");
+    }
+    let limits = Limits { request_timeout: opts.request_timeout, ..Limits::default() };
+    let state = AppState::new(Arc::new(Model::embedded()), Arc::new(store), limits);
+    let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build().map_err(|e| format!("tokio: {e}"))?;
+    rt.block_on(async move {
+        let listener = tokio::net::TcpListener::bind(opts.addr).await.map_err(|e| format!("{}: {e}", opts.addr))?;
+        let local = listener.local_addr().map_err(|e| e.to_string())?;
+        println!("listening on {local}");
+        let _ = std::io::stdout().flush();
+        tracing::info!(addr = %local, db = %opts.db.display(), "legforce serving");
+        api::serve_on(listener, state, api::shutdown_signal()).await.map_err(|e| format!("serve: {e}"))
+    })?;
+    tracing::info!("stopped");
+    Ok(String::new())
+}
+
+/// Tunes every stale subject, one committed profile at a time, printing progress.
+/// Fails (non-zero exit) when any subject failed.
+pub fn retune(db: &Path) -> Result<String, String> {
+    let store = open_store(db)?;
+    let model = Model::embedded();
+    let run = tuning::start_run(&store).map_err(|e| e.to_string())?;
+    println!("tuning run {}: {} subjects to tune", run.id, run.subjects.len());
+    let _ = std::io::stdout().flush();
+    let tuner = |v: &Value| crate::tuning::tune_value(&model, v);
+    let done = tuning::execute_run(&store, &tuner, run.id, &mut |done, total, s| {
+        match (&s.profile_id, &s.error) {
+            (Some(p), _) => println!("[{done}/{total}] subject {}: {} (profile {p})", s.subject_id, s.status),
+            (None, Some(e)) => println!("[{done}/{total}] subject {}: {}: {e}", s.subject_id, s.status),
+            (None, None) => println!("[{done}/{total}] subject {}: {}", s.subject_id, s.status),
+        }
+        let _ = std::io::stdout().flush();
+    })
+    .map_err(|e| {
+        let _ = store.finish_run(run.id, "interrupted");
+        e.to_string()
+    })?;
+    let failed = done.subjects.iter().filter(|s| s.status == "failed").count();
+    if failed > 0 {
+        return Err(format!("tuning run {}: {failed} of {} subjects failed", done.id, done.subjects.len()));
+    }
+    Ok(format!("tuning run {}: {}", done.id, done.status))
+}
+
+/// Creates a token; the only time it is shown. The database keeps its SHA-256.
+pub fn token_create(db: &Path, scope: &str, label: Option<&str>) -> Result<String, String> {
+    let scope = Scope::parse(scope).ok_or_else(|| format!("--scope must be read, write or admin, not {scope:?}"))?;
+    let store = open_store(db)?;
+    let mut bytes = [0u8; 32];
+    getrandom::fill(&mut bytes).map_err(|e| format!("random: {e}"))?;
+    let token = format!("lf_{}", hex(&bytes));
+    store.create_token(&token_hash(&token), scope, label).map_err(|e| e.to_string())?;
+    Ok(token)
+}
+
+pub fn openapi() -> Result<String, String> {
+    Ok(api::openapi::yaml().trim_end().to_string())
+}
+
+/// The study's 12 subject files, embedded so the binary seeds without the source tree.
+pub const STUDY_SUBJECTS: [(&str, &str); 12] = [
+    ("subject01", include_str!("../../subjects/subject01.json")),
+    ("subject02", include_str!("../../subjects/subject02.json")),
+    ("subject03", include_str!("../../subjects/subject03.json")),
+    ("subject04", include_str!("../../subjects/subject04.json")),
+    ("subject05", include_str!("../../subjects/subject05.json")),
+    ("subject06", include_str!("../../subjects/subject06.json")),
+    ("subject07", include_str!("../../subjects/subject07.json")),
+    ("subject08", include_str!("../../subjects/subject08.json")),
+    ("subject09", include_str!("../../subjects/subject09.json")),
+    ("subject10", include_str!("../../subjects/subject10.json")),
+    ("subject11", include_str!("../../subjects/subject11.json")),
+    ("subject12", include_str!("../../subjects/subject12.json")),
+];
+
+/// A subject file as the API's subject and session bodies.
+pub fn study_subject_bodies(id: &str, text: &str) -> Result<(Value, Value), String> {
+    crate::subjects::from_json_str(text, Path::new(id)).map_err(|e| e.to_string())?;
+    let f: Value = serde_json::from_str(text).map_err(|e| format!("{id}: {e}"))?;
+    let subject = json!({
+        "name": id,
+        "label": "study subject (subjects/README.md)",
+        "anthropometry": {
+            "mass_kg": f["anthropometry"]["mass_kg"], "stature_cm": f["anthropometry"]["stature_cm"],
+            "hip_to_hip_cm": f["segments"]["hip_to_hip_cm"], "femur_cm": f["segments"]["femur_cm"], "leg_cm": f["segments"]["leg_cm"],
+        }
+    });
+    let mut trials = vec![];
+    let mut emg = Map::new();
+    for c in f["conditions"].as_array().into_iter().flatten() {
+        trials.push(json!({"test": c["test"], "pedal": c["pedal"], "posture": c["posture"]}));
+        if let (Some(t), Some(e)) = (c["test"].as_str(), c.get("emg")) {
+            emg.insert(t.to_string(), e.clone());
+        }
+    }
+    let mut emg_max = Map::new();
+    for (ch, m) in f["emg_max"].as_object().into_iter().flatten() {
+        emg_max.insert(ch.clone(), json!({"test": m["test"], "activation": m["activation"]}));
+    }
+    let session = json!({"mvc_forces_N": f["mvc_forces_N"], "trials": trials, "emg": emg, "emg_max": emg_max});
+    Ok((subject, session))
+}
+
+/// Loads the study's 12 subjects (each with one session) into an empty database;
+/// does nothing on one that has subjects.
+pub fn seed_subjects(store: &dyn Store) -> Result<String, String> {
+    let n = store.count_subjects().map_err(|e| e.to_string())?;
+    if n > 0 {
+        return Ok(format!("--seed-subjects: the database already has {n} subjects; nothing seeded"));
+    }
+    for (id, text) in STUDY_SUBJECTS {
+        let (subject, session) = study_subject_bodies(id, text)?;
+        let s: SubjectInput = from_value(subject).map_err(|e| format!("{id}: {:?}", e.problem()))?;
+        let new = s.validate().map_err(|e| format!("{id}: {e}"))?;
+        let sess: SessionInput = from_value(session).map_err(|e| format!("{id}: {:?}", e.problem()))?;
+        sess.validate().map_err(|e| format!("{id}: {e}"))?;
+        let row = store.create_subject(&new).map_err(|e| e.to_string())?;
+        store.create_session(row.id, None, &sess.body(), None).map_err(|e| e.to_string())?;
+    }
+    Ok(format!("--seed-subjects: stored the study's {} subjects", STUDY_SUBJECTS.len()))
+}

@@ -1,0 +1,208 @@
+//! Persistence for the HTTP service: the [`Store`] trait, its error, and row types.
+//!
+//! The service talks to storage only through [`Store`] (atuin's `Database` trait);
+//! [`sqlite::SqliteStore`] is the implementation (embedded SQLite, WAL, migrations
+//! embedded from `migrations/`). Calls are synchronous; the API runs them on
+//! tokio's blocking pool.
+
+pub mod sqlite;
+
+use serde_json::Value;
+use thiserror::Error;
+
+#[derive(Debug, Error)]
+pub enum StoreError {
+    #[error("{what} {id} not found")]
+    NotFound { what: &'static str, id: i64 },
+    /// The same Idempotency-Key was used before with a different request body.
+    #[error("Idempotency-Key {key:?} was already used with a different request body")]
+    IdempotencyMismatch { key: String },
+    #[error("conflict: {0}")]
+    Conflict(String),
+    #[error("storage: {0}")]
+    Other(String),
+}
+
+impl From<rusqlite::Error> for StoreError {
+    fn from(e: rusqlite::Error) -> StoreError {
+        StoreError::Other(e.to_string())
+    }
+}
+
+impl From<serde_json::Error> for StoreError {
+    fn from(e: serde_json::Error) -> StoreError {
+        StoreError::Other(format!("stored JSON: {e}"))
+    }
+}
+
+/// Anthropometry of a subject as the prediction request's `subject` takes it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Anthropometry {
+    pub mass_kg: f64,
+    pub stature_cm: f64,
+    pub hip_to_hip_cm: f64,
+    pub femur_cm: f64,
+    pub leg_cm: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct NewSubject {
+    pub name: Option<String>,
+    pub label: Option<String>,
+    pub anthropometry: Anthropometry,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct SubjectRow {
+    pub id: i64,
+    pub name: Option<String>,
+    pub label: Option<String>,
+    pub anthropometry: Anthropometry,
+    pub created_at: String,
+    pub updated_at: String,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct SessionRow {
+    pub id: i64,
+    pub subject_id: i64,
+    pub session_date: Option<String>,
+    /// The validated session body: mvc_forces_N, trials, emg, emg_max.
+    pub body: Value,
+    pub created_at: String,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ProfileRow {
+    pub id: i64,
+    pub subject_id: i64,
+    /// 1, 2, ... per subject; never reused.
+    pub version: i64,
+    /// Sessions whose data the tuning used.
+    pub session_ids: Vec<i64>,
+    /// The subject's newest session when the profile was computed; a session
+    /// with a larger id makes the profile stale for the tuning run.
+    pub basis_session_id: i64,
+    /// `{"knee_flexors":..,"knee_extensors":..,"hip_abductors":..,"hip_adductors":..}`.
+    pub group_factors: Value,
+    /// The whole tune_value output (channels, group_factors, warnings).
+    pub tuning: Value,
+    pub tuning_run_id: Option<i64>,
+    pub created_at: String,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct NewProfile {
+    pub session_ids: Vec<i64>,
+    pub basis_session_id: i64,
+    pub group_factors: Value,
+    pub tuning: Value,
+    pub tuning_run_id: Option<i64>,
+}
+
+/// Token scopes; each implies the ones below it.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Scope {
+    Read,
+    Write,
+    Admin,
+}
+
+impl Scope {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Scope::Read => "read",
+            Scope::Write => "write",
+            Scope::Admin => "admin",
+        }
+    }
+    pub fn parse(s: &str) -> Option<Scope> {
+        match s {
+            "read" => Some(Scope::Read),
+            "write" => Some(Scope::Write),
+            "admin" => Some(Scope::Admin),
+            _ => None,
+        }
+    }
+    /// Whether a token of this scope may do what `needed` requires.
+    pub fn allows(self, needed: Scope) -> bool {
+        self >= needed
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunSubject {
+    pub subject_id: i64,
+    /// "pending", "succeeded", "failed" or "skipped" (already up to date).
+    pub status: String,
+    pub profile_id: Option<i64>,
+    pub error: Option<String>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunRow {
+    pub id: i64,
+    /// "running", "succeeded", "failed" (some subject failed) or "interrupted" (process died).
+    pub status: String,
+    pub created_at: String,
+    pub finished_at: Option<String>,
+    pub subjects: Vec<RunSubject>,
+}
+
+/// An Idempotency-Key with the hash of the request it came with.
+#[derive(Clone, Debug)]
+pub struct Idempotency {
+    pub scope: String,
+    pub key: String,
+    pub request_hash: String,
+}
+
+/// What the HTTP service stores. Every method is one transaction.
+pub trait Store: Send + Sync {
+    /// A trivial query: the database answers.
+    fn ping(&self) -> Result<(), StoreError>;
+
+    fn create_subject(&self, s: &NewSubject) -> Result<SubjectRow, StoreError>;
+    /// Subjects with id > `after`, ascending, at most `limit`.
+    fn list_subjects(&self, after: i64, limit: usize) -> Result<Vec<SubjectRow>, StoreError>;
+    fn get_subject(&self, id: i64) -> Result<SubjectRow, StoreError>;
+    fn update_subject(&self, id: i64, s: &NewSubject) -> Result<SubjectRow, StoreError>;
+    /// Deletes the subject with its sessions and profiles.
+    fn delete_subject(&self, id: i64) -> Result<(), StoreError>;
+    fn count_subjects(&self) -> Result<i64, StoreError>;
+
+    /// Stores a session; with an idempotency key already seen for the same
+    /// request, returns the stored session and `true` (a replay) instead.
+    fn create_session(
+        &self,
+        subject_id: i64,
+        session_date: Option<&str>,
+        body: &Value,
+        idempotency: Option<&Idempotency>,
+    ) -> Result<(SessionRow, bool), StoreError>;
+    fn list_sessions(&self, subject_id: i64, after: i64, limit: usize) -> Result<Vec<SessionRow>, StoreError>;
+    fn get_session(&self, subject_id: i64, session_id: i64) -> Result<SessionRow, StoreError>;
+    /// The most recently stored session of the subject.
+    fn newest_session(&self, subject_id: i64) -> Result<Option<SessionRow>, StoreError>;
+
+    /// Stores the next profile version. With `only_if_stale`, stores nothing
+    /// (returns `None`) unless the subject's current profile is older than
+    /// `p.basis_session_id`, so a repeated tuning run never duplicates a profile.
+    fn insert_profile(&self, subject_id: i64, p: &NewProfile, only_if_stale: bool) -> Result<Option<ProfileRow>, StoreError>;
+    fn list_profiles(&self, subject_id: i64, after: i64, limit: usize) -> Result<Vec<ProfileRow>, StoreError>;
+    fn current_profile(&self, subject_id: i64) -> Result<Option<ProfileRow>, StoreError>;
+    fn get_profile_version(&self, subject_id: i64, version: i64) -> Result<ProfileRow, StoreError>;
+    /// Subjects having a session newer than their current profile (or sessions and no profile).
+    fn stale_subjects(&self) -> Result<Vec<i64>, StoreError>;
+
+    /// Stores the token's SHA-256 (hex), never the token.
+    fn create_token(&self, sha256_hex: &str, scope: Scope, label: Option<&str>) -> Result<i64, StoreError>;
+    fn token_scope(&self, sha256_hex: &str) -> Result<Option<Scope>, StoreError>;
+
+    fn create_run(&self, subject_ids: &[i64]) -> Result<RunRow, StoreError>;
+    fn finish_run_subject(&self, run_id: i64, subject: &RunSubject) -> Result<(), StoreError>;
+    fn finish_run(&self, run_id: i64, status: &str) -> Result<(), StoreError>;
+    fn get_run(&self, run_id: i64) -> Result<RunRow, StoreError>;
+    /// Marks runs left "running" by a process that died as "interrupted"; returns how many.
+    fn interrupt_stale_runs(&self) -> Result<usize, StoreError>;
+}

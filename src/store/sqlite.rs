@@ -1,0 +1,518 @@
+//! [`Store`] on embedded SQLite (rusqlite, bundled): WAL journal, foreign keys,
+//! migrations from `migrations/` applied on open (tracked in `PRAGMA user_version`).
+//!
+//! Connections come from a small pool (a stack of open connections; a new one is
+//! opened when the stack is empty). SQLite serialises writers; `busy_timeout`
+//! makes a second writer wait instead of failing.
+
+use super::*;
+use rusqlite::{params, Connection, OptionalExtension, TransactionBehavior};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// Schema migrations, in order; migration `i` brings `user_version` to `i + 1`.
+const MIGRATIONS: &[&str] = &[include_str!("../../migrations/0001_init.sql")];
+
+const NOW: &str = "strftime('%Y-%m-%dT%H:%M:%fZ','now')";
+const MAX_IDLE: usize = 8;
+
+pub struct SqliteStore {
+    path: PathBuf,
+    idle: Mutex<Vec<Connection>>,
+}
+
+struct Pooled<'a> {
+    store: &'a SqliteStore,
+    conn: Option<Connection>,
+}
+
+impl std::ops::Deref for Pooled<'_> {
+    type Target = Connection;
+    fn deref(&self) -> &Connection {
+        self.conn.as_ref().expect("present until drop")
+    }
+}
+impl std::ops::DerefMut for Pooled<'_> {
+    fn deref_mut(&mut self) -> &mut Connection {
+        self.conn.as_mut().expect("present until drop")
+    }
+}
+impl Drop for Pooled<'_> {
+    fn drop(&mut self) {
+        if let Some(c) = self.conn.take() {
+            let mut idle = self.store.idle.lock().unwrap_or_else(|p| p.into_inner());
+            if idle.len() < MAX_IDLE {
+                idle.push(c);
+            }
+        }
+    }
+}
+
+fn open_connection(path: &Path) -> Result<Connection, StoreError> {
+    let c = Connection::open(path).map_err(|e| StoreError::Other(format!("{}: {e}", path.display())))?;
+    c.busy_timeout(std::time::Duration::from_secs(10))?;
+    // WAL survives a killed process without losing committed transactions; FULL
+    // also keeps them through a power loss (the cost is one fsync per commit).
+    c.execute_batch("PRAGMA foreign_keys = ON; PRAGMA synchronous = FULL;")?;
+    Ok(c)
+}
+
+impl SqliteStore {
+    /// Opens (creating if needed) the database file and applies pending migrations.
+    pub fn open(path: &Path) -> Result<SqliteStore, StoreError> {
+        let mut c = open_connection(path)?;
+        let mode: String = c.query_row("PRAGMA journal_mode = WAL", [], |r| r.get(0))?;
+        if !mode.eq_ignore_ascii_case("wal") {
+            return Err(StoreError::Other(format!("{}: could not enable WAL (journal_mode is {mode})", path.display())));
+        }
+        migrate(&mut c)?;
+        Ok(SqliteStore { path: path.to_path_buf(), idle: Mutex::new(vec![c]) })
+    }
+
+    fn conn(&self) -> Result<Pooled<'_>, StoreError> {
+        let pooled = self.idle.lock().unwrap_or_else(|p| p.into_inner()).pop();
+        let conn = match pooled {
+            Some(c) => c,
+            None => open_connection(&self.path)?,
+        };
+        Ok(Pooled { store: self, conn: Some(conn) })
+    }
+}
+
+/// Applies the migrations after the database's `user_version`, each in its own transaction.
+fn migrate(c: &mut Connection) -> Result<(), StoreError> {
+    let version: i64 = c.query_row("PRAGMA user_version", [], |r| r.get(0))?;
+    if version as usize > MIGRATIONS.len() {
+        return Err(StoreError::Other(format!(
+            "database schema version {version} is newer than this program's ({})",
+            MIGRATIONS.len()
+        )));
+    }
+    for (i, sql) in MIGRATIONS.iter().enumerate().skip(version as usize) {
+        let tx = c.transaction_with_behavior(TransactionBehavior::Exclusive)?;
+        tx.execute_batch(sql)?;
+        tx.execute_batch(&format!("PRAGMA user_version = {}", i + 1))?;
+        tx.commit()?;
+    }
+    Ok(())
+}
+
+fn subject_row(r: &rusqlite::Row) -> rusqlite::Result<SubjectRow> {
+    Ok(SubjectRow {
+        id: r.get(0)?,
+        name: r.get(1)?,
+        label: r.get(2)?,
+        anthropometry: Anthropometry {
+            mass_kg: r.get(3)?,
+            stature_cm: r.get(4)?,
+            hip_to_hip_cm: r.get(5)?,
+            femur_cm: r.get(6)?,
+            leg_cm: r.get(7)?,
+        },
+        created_at: r.get(8)?,
+        updated_at: r.get(9)?,
+    })
+}
+const SUBJECT_COLS: &str = "id, name, label, mass_kg, stature_cm, hip_to_hip_cm, femur_cm, leg_cm, created_at, updated_at";
+
+fn json_col(r: &rusqlite::Row, i: usize) -> rusqlite::Result<Value> {
+    let s: String = r.get(i)?;
+    serde_json::from_str(&s).map_err(|e| rusqlite::Error::FromSqlConversionFailure(i, rusqlite::types::Type::Text, Box::new(e)))
+}
+
+fn session_row(r: &rusqlite::Row) -> rusqlite::Result<SessionRow> {
+    Ok(SessionRow { id: r.get(0)?, subject_id: r.get(1)?, session_date: r.get(2)?, body: json_col(r, 3)?, created_at: r.get(4)? })
+}
+const SESSION_COLS: &str = "id, subject_id, session_date, body, created_at";
+
+fn profile_row(r: &rusqlite::Row) -> rusqlite::Result<ProfileRow> {
+    let ids = json_col(r, 3)?;
+    Ok(ProfileRow {
+        id: r.get(0)?,
+        subject_id: r.get(1)?,
+        version: r.get(2)?,
+        session_ids: ids.as_array().map(|a| a.iter().filter_map(Value::as_i64).collect()).unwrap_or_default(),
+        basis_session_id: r.get(4)?,
+        group_factors: json_col(r, 5)?,
+        tuning: json_col(r, 6)?,
+        tuning_run_id: r.get(7)?,
+        created_at: r.get(8)?,
+    })
+}
+const PROFILE_COLS: &str = "id, subject_id, version, session_ids, basis_session_id, group_factors, tuning, tuning_run_id, created_at";
+
+fn subject_exists(c: &Connection, id: i64) -> Result<(), StoreError> {
+    let found: Option<i64> = c.query_row("SELECT id FROM subjects WHERE id = ?1", [id], |r| r.get(0)).optional()?;
+    found.map(|_| ()).ok_or(StoreError::NotFound { what: "subject", id })
+}
+
+fn current_profile_in(c: &Connection, subject_id: i64) -> Result<Option<ProfileRow>, StoreError> {
+    Ok(c
+        .query_row(
+            &format!("SELECT {PROFILE_COLS} FROM strength_profiles WHERE subject_id = ?1 ORDER BY version DESC LIMIT 1"),
+            [subject_id],
+            profile_row,
+        )
+        .optional()?)
+}
+
+impl Store for SqliteStore {
+    fn ping(&self) -> Result<(), StoreError> {
+        let one: i64 = self.conn()?.query_row("SELECT 1 FROM sqlite_master LIMIT 1", [], |r| r.get(0))?;
+        debug_assert_eq!(one, 1);
+        Ok(())
+    }
+
+    fn create_subject(&self, s: &NewSubject) -> Result<SubjectRow, StoreError> {
+        let c = self.conn()?;
+        let a = &s.anthropometry;
+        let row = c.query_row(
+            &format!(
+                "INSERT INTO subjects (name, label, mass_kg, stature_cm, hip_to_hip_cm, femur_cm, leg_cm, created_at, updated_at)
+                 VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, {NOW}, {NOW}) RETURNING {SUBJECT_COLS}"
+            ),
+            params![s.name, s.label, a.mass_kg, a.stature_cm, a.hip_to_hip_cm, a.femur_cm, a.leg_cm],
+            subject_row,
+        )?;
+        Ok(row)
+    }
+
+    fn list_subjects(&self, after: i64, limit: usize) -> Result<Vec<SubjectRow>, StoreError> {
+        let c = self.conn()?;
+        let mut st = c.prepare_cached(&format!("SELECT {SUBJECT_COLS} FROM subjects WHERE id > ?1 ORDER BY id LIMIT ?2"))?;
+        let rows = st.query_map(params![after, limit as i64], subject_row)?.collect::<Result<Vec<_>, _>>()?;
+        Ok(rows)
+    }
+
+    fn get_subject(&self, id: i64) -> Result<SubjectRow, StoreError> {
+        let c = self.conn()?;
+        c.query_row(&format!("SELECT {SUBJECT_COLS} FROM subjects WHERE id = ?1"), [id], subject_row)
+            .optional()?
+            .ok_or(StoreError::NotFound { what: "subject", id })
+    }
+
+    fn update_subject(&self, id: i64, s: &NewSubject) -> Result<SubjectRow, StoreError> {
+        let c = self.conn()?;
+        let a = &s.anthropometry;
+        c.query_row(
+            &format!(
+                "UPDATE subjects SET name = ?2, label = ?3, mass_kg = ?4, stature_cm = ?5, hip_to_hip_cm = ?6, femur_cm = ?7,
+                 leg_cm = ?8, updated_at = {NOW} WHERE id = ?1 RETURNING {SUBJECT_COLS}"
+            ),
+            params![id, s.name, s.label, a.mass_kg, a.stature_cm, a.hip_to_hip_cm, a.femur_cm, a.leg_cm],
+            subject_row,
+        )
+        .optional()?
+        .ok_or(StoreError::NotFound { what: "subject", id })
+    }
+
+    fn delete_subject(&self, id: i64) -> Result<(), StoreError> {
+        let mut c = self.conn()?;
+        let tx = c.transaction_with_behavior(TransactionBehavior::Immediate)?;
+        tx.execute(
+            "DELETE FROM idempotency_keys WHERE resource_id IN (SELECT id FROM sessions WHERE subject_id = ?1)",
+            [id],
+        )?;
+        let n = tx.execute("DELETE FROM subjects WHERE id = ?1", [id])?;
+        tx.commit()?;
+        if n == 0 {
+            return Err(StoreError::NotFound { what: "subject", id });
+        }
+        Ok(())
+    }
+
+    fn count_subjects(&self) -> Result<i64, StoreError> {
+        Ok(self.conn()?.query_row("SELECT count(*) FROM subjects", [], |r| r.get(0))?)
+    }
+
+    fn create_session(
+        &self,
+        subject_id: i64,
+        session_date: Option<&str>,
+        body: &Value,
+        idempotency: Option<&Idempotency>,
+    ) -> Result<(SessionRow, bool), StoreError> {
+        let mut c = self.conn()?;
+        let tx = c.transaction_with_behavior(TransactionBehavior::Immediate)?;
+        subject_exists(&tx, subject_id)?;
+        if let Some(k) = idempotency {
+            let seen: Option<(String, i64)> = tx
+                .query_row(
+                    "SELECT request_hash, resource_id FROM idempotency_keys WHERE scope = ?1 AND key = ?2",
+                    params![k.scope, k.key],
+                    |r| Ok((r.get(0)?, r.get(1)?)),
+                )
+                .optional()?;
+            if let Some((hash, session_id)) = seen {
+                if hash != k.request_hash {
+                    return Err(StoreError::IdempotencyMismatch { key: k.key.clone() });
+                }
+                let row = tx.query_row(
+                    &format!("SELECT {SESSION_COLS} FROM sessions WHERE id = ?1 AND subject_id = ?2"),
+                    params![session_id, subject_id],
+                    session_row,
+                )?;
+                return Ok((row, true));
+            }
+        }
+        let row = tx.query_row(
+            &format!(
+                "INSERT INTO sessions (subject_id, session_date, body, created_at) VALUES (?1, ?2, ?3, {NOW})
+                 RETURNING {SESSION_COLS}"
+            ),
+            params![subject_id, session_date, serde_json::to_string(body)?],
+            session_row,
+        )?;
+        if let Some(k) = idempotency {
+            tx.execute(
+                &format!("INSERT INTO idempotency_keys (scope, key, request_hash, resource_id, created_at) VALUES (?1, ?2, ?3, ?4, {NOW})"),
+                params![k.scope, k.key, k.request_hash, row.id],
+            )?;
+        }
+        tx.commit()?;
+        Ok((row, false))
+    }
+
+    fn list_sessions(&self, subject_id: i64, after: i64, limit: usize) -> Result<Vec<SessionRow>, StoreError> {
+        let c = self.conn()?;
+        subject_exists(&c, subject_id)?;
+        let mut st = c.prepare_cached(&format!(
+            "SELECT {SESSION_COLS} FROM sessions WHERE subject_id = ?1 AND id > ?2 ORDER BY id LIMIT ?3"
+        ))?;
+        let rows = st.query_map(params![subject_id, after, limit as i64], session_row)?.collect::<Result<Vec<_>, _>>()?;
+        Ok(rows)
+    }
+
+    fn get_session(&self, subject_id: i64, session_id: i64) -> Result<SessionRow, StoreError> {
+        let c = self.conn()?;
+        subject_exists(&c, subject_id)?;
+        c.query_row(
+            &format!("SELECT {SESSION_COLS} FROM sessions WHERE id = ?1 AND subject_id = ?2"),
+            params![session_id, subject_id],
+            session_row,
+        )
+        .optional()?
+        .ok_or(StoreError::NotFound { what: "session", id: session_id })
+    }
+
+    fn newest_session(&self, subject_id: i64) -> Result<Option<SessionRow>, StoreError> {
+        let c = self.conn()?;
+        subject_exists(&c, subject_id)?;
+        Ok(c
+            .query_row(
+                &format!("SELECT {SESSION_COLS} FROM sessions WHERE subject_id = ?1 ORDER BY id DESC LIMIT 1"),
+                [subject_id],
+                session_row,
+            )
+            .optional()?)
+    }
+
+    fn insert_profile(&self, subject_id: i64, p: &NewProfile, only_if_stale: bool) -> Result<Option<ProfileRow>, StoreError> {
+        let mut c = self.conn()?;
+        let tx = c.transaction_with_behavior(TransactionBehavior::Immediate)?;
+        subject_exists(&tx, subject_id)?;
+        let current = current_profile_in(&tx, subject_id)?;
+        if only_if_stale && current.as_ref().is_some_and(|cur| cur.basis_session_id >= p.basis_session_id) {
+            return Ok(None);
+        }
+        let version = current.map_or(1, |cur| cur.version + 1);
+        let row = tx.query_row(
+            &format!(
+                "INSERT INTO strength_profiles (subject_id, version, session_ids, basis_session_id, group_factors, tuning, tuning_run_id, created_at)
+                 VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, {NOW}) RETURNING {PROFILE_COLS}"
+            ),
+            params![
+                subject_id,
+                version,
+                serde_json::to_string(&p.session_ids)?,
+                p.basis_session_id,
+                serde_json::to_string(&p.group_factors)?,
+                serde_json::to_string(&p.tuning)?,
+                p.tuning_run_id
+            ],
+            profile_row,
+        )?;
+        tx.commit()?;
+        Ok(Some(row))
+    }
+
+    fn list_profiles(&self, subject_id: i64, after: i64, limit: usize) -> Result<Vec<ProfileRow>, StoreError> {
+        let c = self.conn()?;
+        subject_exists(&c, subject_id)?;
+        let mut st = c.prepare_cached(&format!(
+            "SELECT {PROFILE_COLS} FROM strength_profiles WHERE subject_id = ?1 AND version > ?2 ORDER BY version LIMIT ?3"
+        ))?;
+        let rows = st.query_map(params![subject_id, after, limit as i64], profile_row)?.collect::<Result<Vec<_>, _>>()?;
+        Ok(rows)
+    }
+
+    fn current_profile(&self, subject_id: i64) -> Result<Option<ProfileRow>, StoreError> {
+        let c = self.conn()?;
+        subject_exists(&c, subject_id)?;
+        current_profile_in(&c, subject_id)
+    }
+
+    fn get_profile_version(&self, subject_id: i64, version: i64) -> Result<ProfileRow, StoreError> {
+        let c = self.conn()?;
+        subject_exists(&c, subject_id)?;
+        c.query_row(
+            &format!("SELECT {PROFILE_COLS} FROM strength_profiles WHERE subject_id = ?1 AND version = ?2"),
+            params![subject_id, version],
+            profile_row,
+        )
+        .optional()?
+        .ok_or(StoreError::NotFound { what: "strength profile version", id: version })
+    }
+
+    fn stale_subjects(&self) -> Result<Vec<i64>, StoreError> {
+        let c = self.conn()?;
+        let mut st = c.prepare_cached(
+            "SELECT s.subject_id FROM (SELECT subject_id, max(id) AS newest FROM sessions GROUP BY subject_id) s
+             LEFT JOIN (SELECT subject_id, max(basis_session_id) AS basis FROM strength_profiles GROUP BY subject_id) p
+               ON p.subject_id = s.subject_id
+             WHERE p.basis IS NULL OR p.basis < s.newest
+             ORDER BY s.subject_id",
+        )?;
+        let ids = st.query_map([], |r| r.get(0))?.collect::<Result<Vec<i64>, _>>()?;
+        Ok(ids)
+    }
+
+    fn create_token(&self, sha256_hex: &str, scope: Scope, label: Option<&str>) -> Result<i64, StoreError> {
+        let c = self.conn()?;
+        Ok(c.query_row(
+            &format!("INSERT INTO tokens (sha256, scope, label, created_at) VALUES (?1, ?2, ?3, {NOW}) RETURNING id"),
+            params![sha256_hex, scope.as_str(), label],
+            |r| r.get(0),
+        )?)
+    }
+
+    fn token_scope(&self, sha256_hex: &str) -> Result<Option<Scope>, StoreError> {
+        let c = self.conn()?;
+        let s: Option<String> = c.query_row("SELECT scope FROM tokens WHERE sha256 = ?1", [sha256_hex], |r| r.get(0)).optional()?;
+        Ok(s.and_then(|s| Scope::parse(&s)))
+    }
+
+    fn create_run(&self, subject_ids: &[i64]) -> Result<RunRow, StoreError> {
+        let mut c = self.conn()?;
+        let tx = c.transaction_with_behavior(TransactionBehavior::Immediate)?;
+        let id: i64 = tx.query_row(
+            &format!("INSERT INTO tuning_runs (status, created_at) VALUES ('running', {NOW}) RETURNING id"),
+            [],
+            |r| r.get(0),
+        )?;
+        for s in subject_ids {
+            tx.execute("INSERT INTO tuning_run_subjects (run_id, subject_id, status) VALUES (?1, ?2, 'pending')", params![id, s])?;
+        }
+        tx.commit()?;
+        drop(c);
+        self.get_run(id)
+    }
+
+    fn finish_run_subject(&self, run_id: i64, s: &RunSubject) -> Result<(), StoreError> {
+        let c = self.conn()?;
+        c.execute(
+            "UPDATE tuning_run_subjects SET status = ?3, profile_id = ?4, error = ?5 WHERE run_id = ?1 AND subject_id = ?2",
+            params![run_id, s.subject_id, s.status, s.profile_id, s.error],
+        )?;
+        Ok(())
+    }
+
+    fn finish_run(&self, run_id: i64, status: &str) -> Result<(), StoreError> {
+        let c = self.conn()?;
+        c.execute(&format!("UPDATE tuning_runs SET status = ?2, finished_at = {NOW} WHERE id = ?1"), params![run_id, status])?;
+        Ok(())
+    }
+
+    fn get_run(&self, run_id: i64) -> Result<RunRow, StoreError> {
+        let c = self.conn()?;
+        let (status, created_at, finished_at) = c
+            .query_row("SELECT status, created_at, finished_at FROM tuning_runs WHERE id = ?1", [run_id], |r| {
+                Ok((r.get(0)?, r.get(1)?, r.get(2)?))
+            })
+            .optional()?
+            .ok_or(StoreError::NotFound { what: "tuning run", id: run_id })?;
+        let mut st = c.prepare_cached(
+            "SELECT subject_id, status, profile_id, error FROM tuning_run_subjects WHERE run_id = ?1 ORDER BY subject_id",
+        )?;
+        let subjects = st
+            .query_map([run_id], |r| Ok(RunSubject { subject_id: r.get(0)?, status: r.get(1)?, profile_id: r.get(2)?, error: r.get(3)? }))?
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(RunRow { id: run_id, status, created_at, finished_at, subjects })
+    }
+
+    fn interrupt_stale_runs(&self) -> Result<usize, StoreError> {
+        let c = self.conn()?;
+        Ok(c.execute(&format!("UPDATE tuning_runs SET status = 'interrupted', finished_at = {NOW} WHERE status = 'running'"), [])?)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    fn store() -> (SqliteStore, PathBuf) {
+        let dir = std::env::temp_dir().join(format!("legforce-store-{}-{}", std::process::id(), rand_suffix()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("t.db");
+        (SqliteStore::open(&path).unwrap(), dir)
+    }
+    fn rand_suffix() -> u64 {
+        let mut b = [0u8; 8];
+        getrandom::fill(&mut b).unwrap();
+        u64::from_le_bytes(b)
+    }
+    fn subject() -> NewSubject {
+        NewSubject {
+            name: Some("a".into()),
+            label: None,
+            anthropometry: Anthropometry { mass_kg: 70.0, stature_cm: 175.0, hip_to_hip_cm: 16.7, femur_cm: 42.0, leg_cm: 41.0 },
+        }
+    }
+
+    #[test]
+    fn migrations_are_applied_once_and_wal_is_on() {
+        let (s, dir) = store();
+        drop(s);
+        let s = SqliteStore::open(&dir.join("t.db")).unwrap();
+        let c = s.conn().unwrap();
+        let v: i64 = c.query_row("PRAGMA user_version", [], |r| r.get(0)).unwrap();
+        assert_eq!(v as usize, MIGRATIONS.len());
+        let mode: String = c.query_row("PRAGMA journal_mode", [], |r| r.get(0)).unwrap();
+        assert_eq!(mode, "wal");
+    }
+
+    #[test]
+    fn profiles_version_up_and_stale_insert_is_skipped() {
+        let (s, _dir) = store();
+        let sub = s.create_subject(&subject()).unwrap();
+        let (sess, _) = s.create_session(sub.id, None, &json!({}), None).unwrap();
+        assert_eq!(s.stale_subjects().unwrap(), vec![sub.id]);
+        let p = NewProfile {
+            session_ids: vec![sess.id],
+            basis_session_id: sess.id,
+            group_factors: json!({}),
+            tuning: json!({}),
+            tuning_run_id: None,
+        };
+        assert_eq!(s.insert_profile(sub.id, &p, true).unwrap().unwrap().version, 1);
+        assert!(s.insert_profile(sub.id, &p, true).unwrap().is_none());
+        assert!(s.stale_subjects().unwrap().is_empty());
+        assert_eq!(s.insert_profile(sub.id, &p, false).unwrap().unwrap().version, 2);
+        assert_eq!(s.current_profile(sub.id).unwrap().unwrap().version, 2);
+    }
+
+    #[test]
+    fn idempotency_key_replays_and_refuses_a_different_body() {
+        let (s, _dir) = store();
+        let sub = s.create_subject(&subject()).unwrap();
+        let k = Idempotency { scope: "x".into(), key: "k1".into(), request_hash: "h1".into() };
+        let (a, replay_a) = s.create_session(sub.id, None, &json!({"a":1}), Some(&k)).unwrap();
+        let (b, replay_b) = s.create_session(sub.id, None, &json!({"a":1}), Some(&k)).unwrap();
+        assert!(!replay_a && replay_b);
+        assert_eq!(a, b);
+        let k2 = Idempotency { request_hash: "h2".into(), ..k };
+        assert!(matches!(s.create_session(sub.id, None, &json!({"a":2}), Some(&k2)), Err(StoreError::IdempotencyMismatch { .. })));
+        assert_eq!(s.list_sessions(sub.id, 0, 10).unwrap().len(), 1);
+    }
+}
