@@ -1529,6 +1529,11 @@ components:
           type: array
           items:
             $ref: '#/components/schemas/MuscleForce'
+        profile_used:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/ProfileUsed'
+            description: Present when the request named `subject_id`.
         solver:
           $ref: '#/components/schemas/SolverInfo'
         supports_Nm:
@@ -1560,10 +1565,10 @@ components:
           type: object
           description: '`{"convention":"seed","hip_flexion":..,"hip_abduction":..,"knee":..,"ankle":..}`, degrees.'
         profile:
-          type:
-          - object
-          - 'null'
-          description: 'With `subject_id`: "current" or a profile version number, instead of `strength`.'
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/ProfileSelector'
+            description: 'With `subject_id`: "current" or a profile version number, instead of `strength`.'
         strength:
           oneOf:
           - type: 'null'
@@ -1627,6 +1632,30 @@ components:
           type: array
           items:
             $ref: '#/components/schemas/StrengthProfile'
+    ProfileSelector:
+      oneOf:
+      - type: string
+        example: current
+      - type: integer
+        format: int64
+      description: '"current" or a profile version number (1, 2, ...).'
+    ProfileUsed:
+      type: object
+      description: Which stored data a prediction by `subject_id` used.
+      required:
+      - subject_id
+      - profile_id
+      - version
+      properties:
+        profile_id:
+          type: integer
+          format: int64
+        subject_id:
+          type: integer
+          format: int64
+        version:
+          type: integer
+          format: int64
     RunProgress:
       type: object
       required:

@@ -21,10 +21,21 @@ pub const BASELINE_SEGMENTS_CM: [(&str, f64); 3] = [("hip_to_hip_cm", 16.7), ("f
 
 /// Deserialises `value` into `T`; a mismatch names the field (`trials[2].pedal.force_x_N`).
 pub fn from_value<T: DeserializeOwned>(value: Value) -> Result<T, ApiError> {
+    // serde would read a struct from an array too; every request body is an object.
+    if !value.is_object() {
+        return Err(ApiError::invalid("(body)", "must be a JSON object"));
+    }
     serde_path_to_error::deserialize(value).map_err(|e| {
         let path = e.path().to_string();
         let msg = e.inner().to_string();
         let path = if path == "." { String::new() } else { path };
+        // "NaN" / "Infinity" as strings: say what is wrong with them, as input::number does.
+        let msg = match msg.strip_prefix("invalid type: string \"").and_then(|r| r.split_once("\", expected f64")) {
+            Some((s, _)) if ["nan", "inf", "+inf", "-inf", "infinity", "+infinity", "-infinity"].contains(&s.to_ascii_lowercase().as_str()) => {
+                format!("must be a finite number, got \"{s}\"")
+            }
+            _ => msg,
+        };
         // serde reports a missing field against its parent; name the field itself.
         let field = match msg.strip_prefix("missing field `").and_then(|r| r.split('`').next()) {
             Some(name) => crate::input::join(&path, name),
@@ -580,8 +591,7 @@ pub struct PredictionRequest {
     /// A stored subject, instead of `subject`.
     pub subject_id: Option<i64>,
     /// With `subject_id`: "current" or a profile version number, instead of `strength`.
-    #[schema(value_type = Option<Object>, example = "current")]
-    pub profile: Option<Value>,
+    pub profile: Option<ProfileSelector>,
     /// one_foot_braking or two_foot_bracing.
     #[schema(example = "one_foot_braking")]
     pub task: String,
@@ -592,6 +602,23 @@ pub struct PredictionRequest {
     /// Recruitment criterion, e.g. "minmax".
     #[schema(example = "minmax")]
     pub criterion: Option<String>,
+}
+
+/// "current" or a profile version number (1, 2, ...).
+#[derive(Serialize, Deserialize, ToSchema)]
+#[serde(untagged)]
+pub enum ProfileSelector {
+    #[schema(example = "current")]
+    Current(String),
+    Version(i64),
+}
+
+/// Which stored data a prediction by `subject_id` used.
+#[derive(Serialize, Deserialize, ToSchema)]
+pub struct ProfileUsed {
+    pub subject_id: i64,
+    pub profile_id: i64,
+    pub version: i64,
 }
 
 #[derive(Serialize, Deserialize, ToSchema)]
@@ -641,6 +668,9 @@ pub struct Prediction {
     #[schema(value_type = Object)]
     pub model_posture_deg: Value,
     pub solver: SolverInfo,
+    /// Present when the request named `subject_id`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile_used: Option<ProfileUsed>,
 }
 
 #[derive(Serialize, Deserialize, ToSchema)]

@@ -1,0 +1,393 @@
+//! Shared fixtures of the HTTP tests: a fresh database with tokens, the router, a
+//! tiny HTTP/1.1 client for real listeners, and a check of every response against
+//! `openapi.yaml`'s schemas (the server must answer only what the document says).
+#![allow(dead_code)]
+
+use axum::body::Body;
+use axum::http::{Method, Request, StatusCode};
+use axum::Router;
+use legforce::api::extract::token_hash;
+use legforce::api::{AppState, Limits};
+use legforce::model::Model;
+use legforce::store::sqlite::SqliteStore;
+use legforce::store::{Scope, Store};
+use serde_json::{json, Value};
+use std::io::{Read, Write};
+use std::net::{SocketAddr, TcpStream};
+use std::path::PathBuf;
+use std::sync::{Arc, OnceLock};
+use tower::ServiceExt;
+
+pub const READ: &str = "lf_test_read_token_0000000000000000000000000000000000000000000000000";
+pub const WRITE: &str = "lf_test_write_token_000000000000000000000000000000000000000000000000";
+pub const ADMIN: &str = "lf_test_admin_token_000000000000000000000000000000000000000000000000";
+
+pub fn model() -> Arc<Model> {
+    static M: OnceLock<Arc<Model>> = OnceLock::new();
+    M.get_or_init(|| Arc::new(Model::embedded())).clone()
+}
+
+/// A new empty directory under the system temp dir.
+pub fn temp_dir(tag: &str) -> PathBuf {
+    let mut b = [0u8; 8];
+    getrandom::fill(&mut b).unwrap();
+    let d = std::env::temp_dir().join(format!("legforce-{tag}-{}-{:x}", std::process::id(), u64::from_le_bytes(b)));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A database at `path` with the three test tokens.
+pub fn store_with_tokens(path: &std::path::Path) -> Arc<SqliteStore> {
+    let s = SqliteStore::open(path).unwrap();
+    for (t, scope) in [(READ, Scope::Read), (WRITE, Scope::Write), (ADMIN, Scope::Admin)] {
+        if s.token_scope(&token_hash(t)).unwrap().is_none() {
+            s.create_token(&token_hash(t), scope, Some("test")).unwrap();
+        }
+    }
+    Arc::new(s)
+}
+
+pub struct TestApp {
+    pub router: Router,
+    pub store: Arc<SqliteStore>,
+    pub db: PathBuf,
+}
+
+pub fn test_app() -> TestApp {
+    let dir = temp_dir("router");
+    let db = dir.join("t.db");
+    let store = store_with_tokens(&db);
+    let state = AppState::new(model(), store.clone(), Limits::default());
+    TestApp { router: legforce::api::app(state), store, db }
+}
+
+pub struct Reply {
+    pub status: StatusCode,
+    pub content_type: String,
+    pub headers: axum::http::HeaderMap,
+    pub body: Value,
+    pub text: String,
+}
+
+impl TestApp {
+    /// One request through the router (no socket); the reply is checked against openapi.yaml.
+    pub async fn call(&self, method: &str, path: &str, token: Option<&str>, body: Option<&str>) -> Reply {
+        self.call_with(method, path, token, body, &[]).await
+    }
+
+    pub async fn call_with(&self, method: &str, path: &str, token: Option<&str>, body: Option<&str>, headers: &[(&str, &str)]) -> Reply {
+        let mut b = Request::builder().method(Method::from_bytes(method.as_bytes()).unwrap()).uri(path);
+        if let Some(t) = token {
+            b = b.header("authorization", format!("Bearer {t}"));
+        }
+        if body.is_some() {
+            b = b.header("content-type", "application/json");
+        }
+        for (k, v) in headers {
+            b = b.header(*k, *v);
+        }
+        let req = b.body(body.map_or_else(Body::empty, |s| Body::from(s.to_string()))).unwrap();
+        let resp = self.router.clone().oneshot(req).await.unwrap();
+        let status = resp.status();
+        let headers = resp.headers().clone();
+        let content_type = headers.get("content-type").map(|v| v.to_str().unwrap().to_string()).unwrap_or_default();
+        let bytes = http_body_util::BodyExt::collect(resp.into_body()).await.unwrap().to_bytes();
+        let text = String::from_utf8(bytes.to_vec()).unwrap();
+        let body = serde_json::from_str(&text).unwrap_or(Value::Null);
+        let reply = Reply { status, content_type, headers, body, text };
+        check_against_spec(method, path, &reply);
+        reply
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Real HTTP over 127.0.0.1
+// ---------------------------------------------------------------------------
+
+/// A minimal HTTP/1.1 client (one request per connection).
+pub fn http(addr: SocketAddr, method: &str, path: &str, token: Option<&str>, body: Option<&str>) -> Reply {
+    let mut s = TcpStream::connect(addr).unwrap();
+    s.set_read_timeout(Some(std::time::Duration::from_secs(60))).unwrap();
+    let mut req = format!("{method} {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n");
+    if let Some(t) = token {
+        req.push_str(&format!("Authorization: Bearer {t}\r\n"));
+    }
+    let body = body.unwrap_or("");
+    if !body.is_empty() || method == "POST" || method == "PUT" {
+        req.push_str(&format!("Content-Type: application/json\r\nContent-Length: {}\r\n", body.len()));
+    }
+    req.push_str("\r\n");
+    req.push_str(body);
+    s.write_all(req.as_bytes()).unwrap();
+    let mut raw = Vec::new();
+    s.read_to_end(&mut raw).unwrap();
+    let split = raw.windows(4).position(|w| w == b"\r\n\r\n").expect("header end");
+    let head = String::from_utf8_lossy(&raw[..split]).to_string();
+    let mut payload = raw[split + 4..].to_vec();
+    let mut lines = head.lines();
+    let status: u16 = lines.next().unwrap().split_whitespace().nth(1).unwrap().parse().unwrap();
+    let mut headers = axum::http::HeaderMap::new();
+    for l in lines {
+        if let Some((k, v)) = l.split_once(':') {
+            headers.append(axum::http::HeaderName::from_bytes(k.trim().as_bytes()).unwrap(), v.trim().parse().unwrap());
+        }
+    }
+    if headers.get("transfer-encoding").is_some_and(|v| v == "chunked") {
+        let mut out = Vec::new();
+        let mut rest = &payload[..];
+        loop {
+            let nl = rest.windows(2).position(|w| w == b"\r\n").unwrap();
+            let n = usize::from_str_radix(std::str::from_utf8(&rest[..nl]).unwrap().trim(), 16).unwrap();
+            if n == 0 {
+                break;
+            }
+            out.extend_from_slice(&rest[nl + 2..nl + 2 + n]);
+            rest = &rest[nl + 2 + n + 2..];
+        }
+        payload = out;
+    }
+    let text = String::from_utf8(payload).unwrap();
+    let content_type = headers.get("content-type").map(|v| v.to_str().unwrap().to_string()).unwrap_or_default();
+    let reply = Reply { status: StatusCode::from_u16(status).unwrap(), content_type, headers, body: serde_json::from_str(&text).unwrap_or(Value::Null), text };
+    check_against_spec(method, path, &reply);
+    reply
+}
+
+/// The service on 127.0.0.1 (port 0) in this process, on its own runtime thread.
+pub struct Server {
+    pub addr: SocketAddr,
+    stop: Option<tokio::sync::oneshot::Sender<()>>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+impl Server {
+    pub fn start(db: &std::path::Path) -> Server {
+        let store = store_with_tokens(db);
+        let state = AppState::new(model(), store, Limits::default());
+        let (tx, rx) = tokio::sync::oneshot::channel::<()>();
+        let (addr_tx, addr_rx) = std::sync::mpsc::channel();
+        let thread = std::thread::spawn(move || {
+            let rt = tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build().unwrap();
+            rt.block_on(async move {
+                let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+                addr_tx.send(listener.local_addr().unwrap()).unwrap();
+                legforce::api::serve_on(listener, state, async move {
+                    let _ = rx.await;
+                })
+                .await
+                .unwrap();
+            });
+        });
+        let addr = addr_rx.recv().unwrap();
+        Server { addr, stop: Some(tx), thread: Some(thread) }
+    }
+
+    /// Graceful shutdown; returns once the server has stopped.
+    pub fn stop(mut self) {
+        self.shutdown();
+    }
+
+    fn shutdown(&mut self) {
+        if let Some(tx) = self.stop.take() {
+            let _ = tx.send(());
+        }
+        if let Some(t) = self.thread.take() {
+            t.join().unwrap();
+        }
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        self.shutdown();
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Fixtures
+// ---------------------------------------------------------------------------
+
+pub fn subject_body() -> Value {
+    json!({"name": "S1", "label": "test", "anthropometry":
+        {"mass_kg": 74.4, "stature_cm": 178.4, "hip_to_hip_cm": 16.7, "femur_cm": 42.8, "leg_cm": 41.2}})
+}
+
+/// A session built from subjects/subject01.json (its MVC forces, 12 conditions, EMG and emg_max).
+pub fn session_body(date: &str) -> Value {
+    let (_, mut s) = legforce::cli::service::study_subject_bodies("subject01", legforce::cli::service::STUDY_SUBJECTS[0].1).unwrap();
+    s["session_date"] = json!(date);
+    s
+}
+
+pub fn prediction_request() -> Value {
+    json!({"subject":{"mass_kg":74.4,"stature_cm":178.4,"hip_to_hip_cm":16.7,"femur_cm":42.8,"leg_cm":41.2},
+        "strength":{"groups":{"knee_flexors":0.6225,"knee_extensors":0.561,"hip_abductors":0.554,"hip_adductors":0.593}},
+        "task":"one_foot_braking","posture":{"convention":"seed","hip_flexion":121.5,"hip_abduction":94.6,"knee":144.3,"ankle":88.7},
+        "pedal":{"force_x_N":603.1,"force_y_N":347.6,"torque_z_Nm":33.6},"criterion":"minmax"})
+}
+
+pub fn is_problem(r: &Reply) -> bool {
+    r.content_type.starts_with("application/problem+json")
+        && r.body["type"].is_string()
+        && r.body["title"].is_string()
+        && r.body["status"].as_u64() == Some(r.status.as_u16() as u64)
+        && r.body["detail"].is_string()
+}
+
+/// Drops the fields of a prediction that vary between identical solves (timings).
+pub fn without_timings(mut v: Value) -> Value {
+    if let Some(s) = v.get_mut("solver").and_then(Value::as_object_mut) {
+        s.remove("solve_time_us");
+    }
+    v
+}
+
+// ---------------------------------------------------------------------------
+// openapi.yaml conformance
+// ---------------------------------------------------------------------------
+
+pub fn spec() -> &'static Value {
+    static S: OnceLock<Value> = OnceLock::new();
+    S.get_or_init(legforce::api::openapi::json)
+}
+
+/// The spec's path template for a concrete path (literal segments win over parameters).
+pub fn template_for(path: &str) -> Option<String> {
+    let path = path.split('?').next().unwrap();
+    let segs: Vec<&str> = path.split('/').collect();
+    let mut best: Option<(usize, String)> = None;
+    for t in spec()["paths"].as_object().unwrap().keys() {
+        let ts: Vec<&str> = t.split('/').collect();
+        if ts.len() != segs.len() {
+            continue;
+        }
+        let mut literal = 0;
+        let ok = ts.iter().zip(&segs).all(|(a, b)| {
+            if a.starts_with('{') {
+                true
+            } else if a == b {
+                literal += 1;
+                true
+            } else {
+                false
+            }
+        });
+        if ok && best.as_ref().is_none_or(|(n, _)| literal > *n) {
+            best = Some((literal, t.clone()));
+        }
+    }
+    best.map(|(_, t)| t)
+}
+
+fn resolve<'a>(schema: &'a Value) -> &'a Value {
+    match schema.get("$ref").and_then(Value::as_str) {
+        Some(r) => {
+            let name = r.rsplit('/').next().unwrap();
+            resolve(&spec()["components"]["schemas"][name])
+        }
+        None => schema,
+    }
+}
+
+/// Validates `v` against an OpenAPI 3.1 schema (the subset utoipa emits).
+pub fn validate(v: &Value, schema: &Value, at: &str) -> Result<(), String> {
+    let schema = resolve(schema);
+    for key in ["oneOf", "anyOf"] {
+        if let Some(alts) = schema.get(key).and_then(Value::as_array) {
+            if !alts.iter().any(|s| validate(v, s, at).is_ok()) {
+                return Err(format!("{at}: {v} matches none of {key}"));
+            }
+        }
+    }
+    if let Some(all) = schema.get("allOf").and_then(Value::as_array) {
+        for s in all {
+            validate(v, s, at)?;
+        }
+    }
+    if let Some(t) = schema.get("type") {
+        let types: Vec<&str> = match t {
+            Value::String(s) => vec![s.as_str()],
+            Value::Array(a) => a.iter().filter_map(Value::as_str).collect(),
+            _ => vec![],
+        };
+        let ok = types.iter().any(|t| match *t {
+            "null" => v.is_null(),
+            "boolean" => v.is_boolean(),
+            "integer" => v.is_i64() || v.is_u64(),
+            "number" => v.is_number(),
+            "string" => v.is_string(),
+            "array" => v.is_array(),
+            "object" => v.is_object(),
+            _ => true,
+        });
+        if !ok {
+            return Err(format!("{at}: {v} is not of type {t}"));
+        }
+    }
+    if let Some(e) = schema.get("enum").and_then(Value::as_array) {
+        if !e.contains(v) {
+            return Err(format!("{at}: {v} not in enum {e:?}"));
+        }
+    }
+    if let Some(o) = v.as_object() {
+        for r in schema.get("required").and_then(Value::as_array).into_iter().flatten() {
+            let r = r.as_str().unwrap();
+            if !o.contains_key(r) {
+                return Err(format!("{at}: missing required {r}"));
+            }
+        }
+        let props = schema.get("properties").and_then(Value::as_object);
+        for (k, x) in o {
+            match props.and_then(|p| p.get(k)) {
+                Some(s) => validate(x, s, &format!("{at}.{k}"))?,
+                None => match schema.get("additionalProperties") {
+                    Some(Value::Bool(false)) => return Err(format!("{at}: unexpected property {k}")),
+                    Some(s @ Value::Object(_)) => validate(x, s, &format!("{at}.{k}"))?,
+                    _ if props.is_some() && schema.get("additionalProperties").is_none() => {
+                        // utoipa schemas of structs list every field: an extra one is undocumented.
+                        return Err(format!("{at}: undocumented property {k}"));
+                    }
+                    _ => {}
+                },
+            }
+        }
+    }
+    if let (Some(a), Some(items)) = (v.as_array(), schema.get("items")) {
+        for (i, x) in a.iter().enumerate() {
+            validate(x, items, &format!("{at}[{i}]"))?;
+        }
+    }
+    Ok(())
+}
+
+/// Every reply must be a documented status of its operation with a body matching its schema.
+pub fn check_against_spec(method: &str, path: &str, r: &Reply) {
+    let Some(template) = template_for(path) else {
+        assert_eq!(r.status, StatusCode::NOT_FOUND, "{method} {path}: undocumented path answered {}", r.status);
+        assert!(is_problem(r), "{method} {path}: 404 must be problem+json");
+        return;
+    };
+    let Some(op) = spec()["paths"][&template].get(method.to_ascii_lowercase()) else {
+        assert_eq!(r.status, StatusCode::METHOD_NOT_ALLOWED, "{method} {path}: undocumented method answered {}", r.status);
+        assert!(is_problem(r), "{method} {path}: 405 must be problem+json");
+        return;
+    };
+    let status = r.status.as_str().to_string();
+    let resp = op["responses"].get(&status).unwrap_or_else(|| panic!("{method} {template}: status {status} is not in openapi.yaml ({})", r.text));
+    let Some(content) = resp.get("content").and_then(Value::as_object) else {
+        assert!(r.text.is_empty(), "{method} {template} {status}: body where the spec has none");
+        return;
+    };
+    let mime = r.content_type.split(';').next().unwrap().trim();
+    let media = content
+        .iter()
+        .find(|(k, _)| k.split(';').next().unwrap().trim() == mime)
+        .unwrap_or_else(|| panic!("{method} {template} {status}: content type {mime} not in spec ({:?})", content.keys()));
+    if mime.ends_with("json") {
+        if let Some(schema) = media.1.get("schema") {
+            if let Err(e) = validate(&r.body, schema, "body") {
+                panic!("{method} {template} {status}: response does not match openapi.yaml: {e}\n{}", r.text);
+            }
+        }
+    }
+}

@@ -1,0 +1,340 @@
+//! The router without a socket (`tower::ServiceExt::oneshot`): auth, validation,
+//! storage rules and error format. Every reply is also checked against openapi.yaml.
+
+mod common;
+
+use common::*;
+use legforce::store::Store;
+use serde_json::{json, Value};
+
+async fn create_subject(app: &TestApp) -> i64 {
+    let r = app.call("POST", "/v1/subjects", Some(WRITE), Some(&subject_body().to_string())).await;
+    assert_eq!(r.status, 201, "{}", r.text);
+    r.body["id"].as_i64().unwrap()
+}
+
+#[tokio::test]
+async fn open_endpoints_need_no_token() {
+    let app = test_app();
+    assert_eq!(app.call("GET", "/healthz", None, None).await.status, 200);
+    assert_eq!(app.call("GET", "/readyz", None, None).await.status, 200);
+    let m = app.call("GET", "/v1/model", None, None).await;
+    assert_eq!(m.status, 200);
+    let muscles = m.body["muscles"].as_array().unwrap();
+    assert_eq!(muscles.len(), 35);
+    assert_eq!(muscles[0]["name"], "Soleus");
+    assert!(muscles.iter().all(|x| !x["name"].as_str().unwrap().ends_with("_r")));
+    assert_eq!(m.body["coordinates"].as_array().unwrap().len(), 6);
+    assert!(m.body["conventions"]["units"].is_string());
+}
+
+#[tokio::test]
+async fn no_or_unknown_token_is_401_and_weak_scope_is_403_before_the_body_is_read() {
+    let app = test_app();
+    let body = subject_body().to_string();
+    let r = app.call("POST", "/v1/subjects", None, Some(&body)).await;
+    assert_eq!(r.status, 401);
+    assert!(is_problem(&r));
+    assert_eq!(r.headers.get("www-authenticate").unwrap(), "Bearer");
+    assert_eq!(app.call("GET", "/v1/subjects", Some("lf_not_a_token"), None).await.status, 401);
+    assert_eq!(app.call("GET", "/metrics", None, None).await.status, 401);
+    // A read token cannot write, even with a body that would be refused anyway.
+    let r = app.call("POST", "/v1/subjects", Some(READ), Some("{not json")).await;
+    assert_eq!(r.status, 403, "{}", r.text);
+    assert!(is_problem(&r));
+    assert_eq!(app.call("POST", "/v1/subjects", Some(READ), Some(&body)).await.status, 403);
+    // write cannot start a tuning run (admin); admin can do everything below it.
+    assert_eq!(app.call("POST", "/v1/tuning-runs", Some(WRITE), None).await.status, 403);
+    assert_eq!(app.call("POST", "/v1/subjects", Some(ADMIN), Some(&body)).await.status, 201);
+    assert_eq!(app.call("GET", "/v1/subjects", Some(READ), None).await.status, 200);
+    // Not a bearer scheme.
+    let r = app.call_with("GET", "/v1/subjects", None, None, &[("authorization", "Basic dXNlcjpwYXNz")]).await;
+    assert_eq!(r.status, 401);
+    assert_eq!(app.store.count_subjects().unwrap(), 1);
+}
+
+#[tokio::test]
+async fn subject_crud_and_cursor_pagination() {
+    let app = test_app();
+    let id = create_subject(&app).await;
+    let r = app.call("GET", &format!("/v1/subjects/{id}"), Some(READ), None).await;
+    assert_eq!(r.body["anthropometry"]["femur_cm"], 42.8);
+    let mut upd = subject_body();
+    upd["anthropometry"]["mass_kg"] = json!(80.0);
+    let r = app.call("PUT", &format!("/v1/subjects/{id}"), Some(WRITE), Some(&upd.to_string())).await;
+    assert_eq!(r.status, 200);
+    assert_eq!(r.body["anthropometry"]["mass_kg"], 80.0);
+    for _ in 0..4 {
+        create_subject(&app).await;
+    }
+    let p1 = app.call("GET", "/v1/subjects?limit=2", Some(READ), None).await;
+    assert_eq!(p1.body["subjects"].as_array().unwrap().len(), 2);
+    let c = p1.body["next_cursor"].as_str().unwrap().to_string();
+    let p2 = app.call("GET", &format!("/v1/subjects?limit=2&cursor={c}"), Some(READ), None).await;
+    let c2 = p2.body["next_cursor"].as_str().unwrap().to_string();
+    let p3 = app.call("GET", &format!("/v1/subjects?limit=2&cursor={c2}"), Some(READ), None).await;
+    assert_eq!(p3.body["subjects"].as_array().unwrap().len(), 1);
+    assert!(p3.body["next_cursor"].is_null());
+    let all = app.call("GET", "/v1/subjects", Some(READ), None).await;
+    assert_eq!(all.body["subjects"].as_array().unwrap().len(), 5);
+    assert!(all.body["next_cursor"].is_null());
+    assert_eq!(app.call("GET", "/v1/subjects?limit=0", Some(READ), None).await.status, 422);
+    assert_eq!(app.call("GET", "/v1/subjects?cursor=abc", Some(READ), None).await.status, 422);
+    assert_eq!(app.call("DELETE", &format!("/v1/subjects/{id}"), Some(WRITE), None).await.status, 204);
+    assert_eq!(app.call("GET", &format!("/v1/subjects/{id}"), Some(READ), None).await.status, 404);
+    assert_eq!(app.call("DELETE", &format!("/v1/subjects/{id}"), Some(WRITE), None).await.status, 404);
+}
+
+/// One bad thing per case: 4xx problem+json naming the field, never 5xx, nothing stored.
+#[tokio::test]
+async fn bad_subject_input_is_refused_naming_the_field_and_stores_nothing() {
+    let app = test_app();
+    let good = subject_body();
+    let with = |path: &[&str], v: Value| {
+        let mut b = good.clone();
+        let mut at = &mut b;
+        for p in &path[..path.len() - 1] {
+            at = &mut at[*p];
+        }
+        at[path[path.len() - 1]] = v;
+        b.to_string()
+    };
+    let without = |key: &str| {
+        let mut b = good.clone();
+        b["anthropometry"].as_object_mut().unwrap().remove(key);
+        b.to_string()
+    };
+    let cases: Vec<(String, u16, Option<&str>)> = vec![
+        ("{not json".into(), 400, None),
+        ("".into(), 400, None),
+        ("[1,2]".into(), 422, Some("(body)")),
+        (r#"{"anthropometry":{"mass_kg":1e309,"stature_cm":178,"hip_to_hip_cm":16.7,"femur_cm":42,"leg_cm":41}}"#.into(), 400, None),
+        (with(&["anthropometry", "mass_kg"], json!("NaN")), 422, Some("anthropometry.mass_kg")),
+        (with(&["anthropometry", "mass_kg"], json!("Infinity")), 422, Some("anthropometry.mass_kg")),
+        (with(&["anthropometry", "stature_cm"], json!("178")), 422, Some("anthropometry.stature_cm")),
+        (with(&["anthropometry", "mass_kg"], json!(-3.0)), 422, Some("anthropometry.mass_kg")),
+        (with(&["anthropometry", "mass_kg"], json!(0)), 422, Some("anthropometry.mass_kg")),
+        (with(&["anthropometry", "femur_cm"], json!(100.0)), 422, Some("anthropometry.femur_cm")),
+        (with(&["anthropometry", "hip_to_hip_cm"], json!(5.0)), 422, Some("anthropometry.hip_to_hip_cm")),
+        (with(&["anthropometry", "leg_cm"], json!(null)), 422, Some("anthropometry.leg_cm")),
+        (with(&["name"], json!(12)), 422, Some("name")),
+        (with(&["extra"], json!(1)), 422, Some("extra")),
+        (with(&["anthropometry", "knee_cm"], json!(1)), 422, Some("anthropometry.knee_cm")),
+        (without("leg_cm"), 422, Some("anthropometry.leg_cm")),
+        (r#"{"name":"x"}"#.into(), 422, Some("anthropometry")),
+    ];
+    for (body, status, field) in cases {
+        let r = app.call("POST", "/v1/subjects", Some(WRITE), Some(&body)).await;
+        assert_eq!(r.status.as_u16(), status, "{body} -> {}", r.text);
+        assert!(is_problem(&r), "{body} -> {}", r.text);
+        if let Some(f) = field {
+            assert_eq!(r.body["field"], f, "{body} -> {}", r.text);
+            assert_eq!(r.body["errors"][0]["field"], f);
+        }
+    }
+    // Wrong content type, and an oversize body (2 MiB + 1).
+    let r = app.call_with("POST", "/v1/subjects", Some(WRITE), None, &[("content-type", "text/plain")]).await;
+    assert_eq!(r.status, 415);
+    assert!(is_problem(&r));
+    let big = format!("{{\"name\":\"{}\"}}", "x".repeat(2 * 1024 * 1024));
+    let r = app.call("POST", "/v1/subjects", Some(WRITE), Some(&big)).await;
+    assert_eq!(r.status, 413, "{}", &r.text[..r.text.len().min(300)]);
+    assert!(is_problem(&r));
+    // Unknown subject.
+    let r = app.call("PUT", "/v1/subjects/999", Some(WRITE), Some(&good.to_string())).await;
+    assert_eq!(r.status, 404);
+    assert!(is_problem(&r));
+    assert_eq!(app.call("GET", "/v1/subjects/abc", Some(READ), None).await.status, 404);
+    assert_eq!(app.store.count_subjects().unwrap(), 0);
+}
+
+#[tokio::test]
+async fn bad_session_input_names_the_field_and_stores_nothing() {
+    let app = test_app();
+    let id = create_subject(&app).await;
+    let url = format!("/v1/subjects/{id}/sessions");
+    let edit = |f: &dyn Fn(&mut Value)| {
+        let mut b = session_body("2026-01-31");
+        f(&mut b);
+        b.to_string()
+    };
+    let cases: Vec<(String, &str)> = vec![
+        (edit(&|b| b["session_date"] = json!("2026-02-30")), "session_date"),
+        (edit(&|b| b["mvc_forces_N"]["knee_flexion"] = json!(-1)), "mvc_forces_N.knee_flexion"),
+        (edit(&|b| b["mvc_forces_N"]["knee_flexion"] = json!("Infinity")), "mvc_forces_N.knee_flexion"),
+        (edit(&|b| {
+            b["mvc_forces_N"].as_object_mut().unwrap().remove("hip_adduction");
+        }), "mvc_forces_N.hip_adduction"),
+        (edit(&|b| b["trials"][0]["test"] = json!("one_foot_braking_max_100")), "trials[0].test"),
+        (edit(&|b| b["trials"][1]["test"] = b["trials"][0]["test"].clone()), "trials[1].test"),
+        (edit(&|b| b["trials"][2]["pedal"]["force_x_N"] = json!("NaN")), "trials[2].pedal.force_x_N"),
+        (edit(&|b| b["trials"][2]["posture"]["convention"] = json!("opensim")), "trials[2].posture.convention"),
+        (edit(&|b| b["trials"][0]["posture"]["knee"] = json!(720)), "trials[0].posture.knee"),
+        (edit(&|b| b["trials"] = json!([])), "trials"),
+        (edit(&|b| b["emg"]["one_foot_braking_max_120"]["XX"] = json!(0.5)), "emg.one_foot_braking_max_120.XX"),
+        (edit(&|b| b["emg"]["one_foot_braking_max_120"]["RF"] = json!(1.5)), "emg.one_foot_braking_max_120.RF"),
+        (edit(&|b| b["emg_max"]["RF"]["activation"] = json!(0)), "emg_max.RF.activation"),
+        (edit(&|b| b["emg_max"]["RF"]["test"] = json!("sprinting")), "emg_max.RF.test"),
+        (edit(&|b| {
+            b.as_object_mut().unwrap().remove("emg_max");
+        }), "emg_max"),
+    ];
+    for (body, field) in cases {
+        let r = app.call("POST", &url, Some(WRITE), Some(&body)).await;
+        assert_eq!(r.status, 422, "{field}: {}", r.text);
+        assert!(is_problem(&r));
+        assert_eq!(r.body["field"], field, "{}", r.text);
+    }
+    let r = app.call("POST", "/v1/subjects/999/sessions", Some(WRITE), Some(&session_body("2026-01-31").to_string())).await;
+    assert_eq!(r.status, 404);
+    assert!(app.store.list_sessions(id, 0, 10).unwrap().is_empty());
+}
+
+#[tokio::test]
+async fn sessions_are_immutable_and_idempotency_keys_make_retries_safe() {
+    let app = test_app();
+    let id = create_subject(&app).await;
+    let url = format!("/v1/subjects/{id}/sessions");
+    let body = session_body("2026-01-31").to_string();
+    let a = app.call_with("POST", &url, Some(WRITE), Some(&body), &[("idempotency-key", "abc-1")]).await;
+    assert_eq!(a.status, 201, "{}", a.text);
+    let b = app.call_with("POST", &url, Some(WRITE), Some(&body), &[("idempotency-key", "abc-1")]).await;
+    assert_eq!(b.status, 201);
+    assert_eq!(a.body, b.body);
+    assert_eq!(b.headers.get("idempotent-replayed").unwrap(), "true");
+    let other = session_body("2026-02-01").to_string();
+    let c = app.call_with("POST", &url, Some(WRITE), Some(&other), &[("idempotency-key", "abc-1")]).await;
+    assert_eq!(c.status, 422);
+    assert_eq!(c.body["field"], "Idempotency-Key");
+    assert_eq!(app.store.list_sessions(id, 0, 10).unwrap().len(), 1);
+    // Without a key every POST stores.
+    assert_eq!(app.call("POST", &url, Some(WRITE), Some(&other)).await.status, 201);
+    let list = app.call("GET", &url, Some(READ), None).await;
+    assert_eq!(list.body["sessions"].as_array().unwrap().len(), 2);
+    let sid = a.body["id"].as_i64().unwrap();
+    let one = app.call("GET", &format!("{url}/{sid}"), Some(READ), None).await;
+    assert_eq!(one.body, a.body);
+    assert_eq!(one.body["trials"].as_array().unwrap().len(), 12);
+    assert_eq!(app.call("PUT", &format!("{url}/{sid}"), Some(WRITE), Some(&body)).await.status, 405);
+    assert_eq!(app.call("DELETE", &format!("{url}/{sid}"), Some(WRITE), None).await.status, 405);
+    assert_eq!(app.call("GET", &format!("{url}/999"), Some(READ), None).await.status, 404);
+}
+
+#[tokio::test]
+async fn strength_endpoints_before_any_profile() {
+    let app = test_app();
+    let id = create_subject(&app).await;
+    // No session yet: 409.
+    let r = app.call("POST", &format!("/v1/subjects/{id}/strength-tuning"), Some(WRITE), None).await;
+    assert_eq!(r.status, 409, "{}", r.text);
+    assert!(is_problem(&r));
+    let r = app.call("GET", &format!("/v1/subjects/{id}/strength-profiles/current"), Some(READ), None).await;
+    assert_eq!(r.status, 404);
+    let r = app.call("GET", &format!("/v1/subjects/{id}/strength-profiles"), Some(READ), None).await;
+    assert_eq!(r.body, json!({"profiles": [], "next_cursor": null}));
+    // Prediction by subject without a profile: 422 naming `profile`.
+    let mut req = prediction_request();
+    let o = req.as_object_mut().unwrap();
+    o.remove("subject");
+    o.remove("strength");
+    o.insert("subject_id".into(), json!(id));
+    o.insert("profile".into(), json!("current"));
+    let r = app.call("POST", "/v1/predictions", Some(READ), Some(&req.to_string())).await;
+    assert_eq!(r.status, 422);
+    assert_eq!(r.body["field"], "profile");
+    req["subject_id"] = json!(999);
+    let r = app.call("POST", "/v1/predictions", Some(READ), Some(&req.to_string())).await;
+    assert_eq!(r.status, 422);
+    assert_eq!(r.body["field"], "subject_id");
+    req["subject"] = prediction_request()["subject"].clone();
+    let r = app.call("POST", "/v1/predictions", Some(READ), Some(&req.to_string())).await;
+    assert_eq!(r.body["field"], "subject");
+}
+
+#[tokio::test]
+async fn batch_answers_one_result_per_request_in_order_and_a_bad_item_fails_only_itself() {
+    let app = test_app();
+    let good = prediction_request();
+    let reqs = json!({"requests": [good, {"subject_id": "x", "profile": "current"}, 5, good]});
+    let r = app.call("POST", "/v1/predictions:batch", Some(READ), Some(&reqs.to_string())).await;
+    assert_eq!(r.status, 200, "{}", r.text);
+    let res = r.body["results"].as_array().unwrap();
+    assert_eq!(res.len(), 4);
+    assert_eq!(res[1]["status"], 422);
+    assert_eq!(res[1]["body"]["field"], "subject_id");
+    assert_eq!(res[2]["status"], 422);
+    assert_eq!(res[2]["body"]["field"], "(body)");
+    // Items 0 and 3 are the same request: same outcome (200 once the engine lands, 422 before).
+    assert_eq!(res[0]["status"], res[3]["status"]);
+    for item in res {
+        let s = item["status"].as_u64().unwrap();
+        assert!(s == 200 || (400..500).contains(&s), "{item}");
+    }
+    let too_many = json!({"requests": vec![json!({}); 1001]});
+    let r = app.call("POST", "/v1/predictions:batch", Some(READ), Some(&too_many.to_string())).await;
+    assert_eq!(r.status, 422);
+    assert_eq!(r.body["field"], "requests");
+    let r = app.call("POST", "/v1/predictions:batch", Some(READ), Some(r#"{"reqs":[]}"#)).await;
+    assert_eq!(r.body["field"], "reqs");
+}
+
+#[tokio::test]
+async fn tuning_runs_start_and_report_per_subject_outcomes() {
+    let app = test_app();
+    let id = create_subject(&app).await;
+    app.call("POST", &format!("/v1/subjects/{id}/sessions"), Some(WRITE), Some(&session_body("2026-01-31").to_string())).await;
+    let r = app.call("POST", "/v1/tuning-runs", Some(ADMIN), None).await;
+    assert_eq!(r.status, 202, "{}", r.text);
+    let run = r.body["id"].as_i64().unwrap();
+    assert_eq!(r.headers.get("location").unwrap().to_str().unwrap(), format!("/v1/tuning-runs/{run}"));
+    let mut body = Value::Null;
+    for _ in 0..200 {
+        body = app.call("GET", &format!("/v1/tuning-runs/{run}"), Some(READ), None).await.body;
+        if body["status"] != "running" {
+            break;
+        }
+        tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+    }
+    assert_ne!(body["status"], "running", "{body}");
+    assert_eq!(body["progress"]["total"], 1);
+    assert_eq!(body["progress"]["done"], 1);
+    assert_eq!(body["subjects"][0]["subject_id"], id);
+    // With the engine: succeeded and a profile; before it: failed with tune_value's reason.
+    let s = body["subjects"][0]["status"].as_str().unwrap();
+    assert!(s == "succeeded" || s == "failed", "{body}");
+    assert_eq!(app.call("GET", "/v1/tuning-runs/999", Some(READ), None).await.status, 404);
+}
+
+#[tokio::test]
+async fn unknown_routes_and_methods_are_problems_and_metrics_count_requests() {
+    let app = test_app();
+    let r = app.call("GET", "/v2/nothing", Some(READ), None).await;
+    assert_eq!(r.status, 404);
+    assert!(is_problem(&r));
+    let r = app.call("DELETE", "/v1/model", None, None).await;
+    assert_eq!(r.status, 405);
+    assert!(is_problem(&r));
+    app.call("GET", "/v1/subjects/7", Some(READ), None).await;
+    let m = app.call("GET", "/metrics", Some(READ), None).await;
+    assert_eq!(m.status, 200);
+    assert!(m.content_type.starts_with("text/plain"));
+    assert!(m.text.contains(r#"legforce_http_requests_total{method="GET",route="/v1/subjects/{subject_id}",status="404"} 1"#), "{}", m.text);
+    assert!(m.text.contains("legforce_http_request_duration_seconds_bucket{method=\"GET\",route=\"/v1/subjects/{subject_id}\",le=\"+Inf\"} 1"));
+    assert!(m.text.contains("# TYPE legforce_solve_seconds histogram"));
+}
+
+#[tokio::test]
+async fn inline_tuning_and_prediction_errors_are_problems_not_5xx() {
+    let app = test_app();
+    let input = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/subjects/subject01.json")).unwrap();
+    let r = app.call("POST", "/v1/strength-tuning", Some(READ), Some(&input)).await;
+    assert!(r.status == 200 || r.status == 422, "{}", r.text);
+    if r.status == 200 {
+        assert!(r.body["group_factors"]["knee_flexors"].is_number());
+    }
+    for bad in [r#"{"task": 3}"#, r#"{}"#, "[]"] {
+        let r = app.call("POST", "/v1/predictions", Some(READ), Some(bad)).await;
+        assert!(r.status.is_client_error(), "{bad}: {}", r.text);
+        assert!(is_problem(&r));
+    }
+}
