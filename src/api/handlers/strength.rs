@@ -32,7 +32,8 @@ impl From<TuneError> for ApiError {
 #[utoipa::path(post, path = "/v1/subjects/{subject_id}/strength-tuning", tag = "strength",
     params(("subject_id" = i64, Path)),
     responses((status = 201, description = "The new profile version; Location names it", body = StrengthProfile),
-              (status = 409, description = "The subject has no session", body = crate::api::dto::Problem, content_type = "application/problem+json")),
+              (status = 409, description = "The subject has no session", body = crate::api::dto::Problem, content_type = "application/problem+json"),
+              (status = 422, description = "tune_value refused the data of the newest session; `field` names the input field", body = crate::api::dto::Problem, content_type = "application/problem+json")),
     security(("bearer" = ["write"])))]
 pub async fn tune_subject(_: WriteAccess, State(app): State<AppState>, Path(id): Path<String>) -> Result<impl IntoResponse, ApiError> {
     let subject_id = path_id(&id, "subject")?;

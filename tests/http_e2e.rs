@@ -1,0 +1,126 @@
+//! End to end over real HTTP on 127.0.0.1 (port 0): the service in this process on a
+//! real listener, stopped gracefully and restarted on the same database.
+
+mod common;
+
+use common::*;
+use serde_json::{json, Value};
+
+fn create_subject_with_two_sessions(addr: std::net::SocketAddr) -> (i64, Vec<i64>) {
+    let r = http(addr, "POST", "/v1/subjects", Some(WRITE), Some(&subject_body().to_string()));
+    assert_eq!(r.status, 201, "{}", r.text);
+    let id = r.body["id"].as_i64().unwrap();
+    let mut sessions = vec![];
+    for date in ["2026-01-31", "2026-02-14"] {
+        let r = http(addr, "POST", &format!("/v1/subjects/{id}/sessions"), Some(WRITE), Some(&session_body(date).to_string()));
+        assert_eq!(r.status, 201, "{}", r.text);
+        sessions.push(r.body["id"].as_i64().unwrap());
+    }
+    (id, sessions)
+}
+
+fn by_subject(id: i64) -> Value {
+    let mut req = prediction_request();
+    let o = req.as_object_mut().unwrap();
+    o.remove("subject");
+    o.remove("strength");
+    o.insert("subject_id".into(), json!(id));
+    o.insert("profile".into(), json!("current"));
+    req
+}
+
+/// Works before the engine lands: storage survives a restart, and tuning/prediction
+/// answer problems (never 5xx) while the engine is missing, real results after.
+#[test]
+fn stored_data_survives_a_restart_over_real_http() {
+    let dir = temp_dir("e2e");
+    let db = dir.join("e2e.db");
+    let server = Server::start(&db);
+    let addr = server.addr;
+    assert_eq!(http(addr, "GET", "/healthz", None, None).status, 200);
+    let (id, sessions) = create_subject_with_two_sessions(addr);
+    let tune = http(addr, "POST", &format!("/v1/subjects/{id}/strength-tuning"), Some(WRITE), None);
+    assert!(tune.status == 201 || tune.status == 422, "{}", tune.text);
+    let before_subject = http(addr, "GET", &format!("/v1/subjects/{id}"), Some(READ), None).body;
+    let before_sessions = http(addr, "GET", &format!("/v1/subjects/{id}/sessions"), Some(READ), None).body;
+    let before_profiles = http(addr, "GET", &format!("/v1/subjects/{id}/strength-profiles"), Some(READ), None).body;
+    server.stop();
+
+    let server = Server::start(&db);
+    let addr = server.addr;
+    assert_eq!(http(addr, "GET", "/readyz", None, None).status, 200);
+    assert_eq!(http(addr, "GET", &format!("/v1/subjects/{id}"), Some(READ), None).body, before_subject);
+    let after_sessions = http(addr, "GET", &format!("/v1/subjects/{id}/sessions"), Some(READ), None).body;
+    assert_eq!(after_sessions, before_sessions);
+    let ids: Vec<i64> = after_sessions["sessions"].as_array().unwrap().iter().map(|s| s["id"].as_i64().unwrap()).collect();
+    assert_eq!(ids, sessions);
+    assert_eq!(http(addr, "GET", &format!("/v1/subjects/{id}/strength-profiles"), Some(READ), None).body, before_profiles);
+    server.stop();
+}
+
+/// The whole flow: subject, two sessions, tune, predict with profile current, restart,
+/// and the same prediction again. Needs predict_value and tune_value.
+#[test]
+fn tune_predict_restart_gives_the_identical_prediction_needs_engine() {
+    let dir = temp_dir("e2e-engine");
+    let db = dir.join("e2e.db");
+    let server = Server::start(&db);
+    let addr = server.addr;
+    let (id, sessions) = create_subject_with_two_sessions(addr);
+    let tune = http(addr, "POST", &format!("/v1/subjects/{id}/strength-tuning"), Some(WRITE), None);
+    assert_eq!(tune.status, 201, "{}", tune.text);
+    assert_eq!(tune.body["version"], 1);
+    assert_eq!(tune.body["session_ids"], json!([sessions[1]]), "tuned from the newest session");
+    for g in ["knee_flexors", "knee_extensors", "hip_abductors", "hip_adductors"] {
+        assert!(tune.body["group_factors"][g].as_f64().unwrap() > 0.0);
+    }
+    let current = http(addr, "GET", &format!("/v1/subjects/{id}/strength-profiles/current"), Some(READ), None);
+    assert_eq!(current.body, tune.body);
+    let p1 = http(addr, "POST", "/v1/predictions", Some(READ), Some(&by_subject(id).to_string()));
+    assert_eq!(p1.status, 200, "{}", p1.text);
+    assert_eq!(p1.body["profile_used"], json!({"subject_id": id, "profile_id": tune.body["id"], "version": 1}));
+    assert_eq!(p1.body["muscles"].as_array().unwrap().len() % 35, 0);
+    // The same request inline gives the same forces.
+    let mut inline = prediction_request();
+    inline["strength"] = json!({"groups": tune.body["group_factors"]});
+    let p_inline = http(addr, "POST", "/v1/predictions", Some(READ), Some(&inline.to_string()));
+    let mut p1_plain = p1.body.clone();
+    p1_plain.as_object_mut().unwrap().remove("profile_used");
+    assert_eq!(without_timings(p_inline.body), without_timings(p1_plain));
+    // Nothing new to do for the tuning run.
+    let run = http(addr, "POST", "/v1/tuning-runs", Some(ADMIN), None);
+    assert_eq!(run.status, 202);
+    assert_eq!(run.body["progress"]["total"], 0);
+    server.stop();
+
+    let server = Server::start(&db);
+    let addr = server.addr;
+    let again = http(addr, "GET", &format!("/v1/subjects/{id}/strength-profiles/current"), Some(READ), None);
+    assert_eq!(again.body, tune.body);
+    let p2 = http(addr, "POST", "/v1/predictions", Some(READ), Some(&by_subject(id).to_string()));
+    assert_eq!(p2.status, 200);
+    assert_eq!(without_timings(p2.body), without_timings(p1.body));
+    let batch = http(addr, "POST", "/v1/predictions:batch", Some(READ), Some(&json!({"requests": [by_subject(id), {"task": 1}]}).to_string()));
+    assert_eq!(batch.body["results"][0]["status"], 200);
+    assert_eq!(batch.body["results"][1]["status"], 422);
+    server.stop();
+}
+
+/// Health checks answer while the CPU pool is saturated with solves.
+#[test]
+fn health_answers_while_solves_run() {
+    let dir = temp_dir("e2e-busy");
+    let server = Server::start(&dir.join("busy.db"));
+    let addr = server.addr;
+    let reqs = json!({"requests": vec![prediction_request(); 1000]}).to_string();
+    let busy = std::thread::spawn(move || http(addr, "POST", "/v1/predictions:batch", Some(READ), Some(&reqs)));
+    for _ in 0..5 {
+        let t = std::time::Instant::now();
+        assert_eq!(http(addr, "GET", "/healthz", None, None).status, 200);
+        assert!(t.elapsed() < std::time::Duration::from_secs(2), "healthz took {:?}", t.elapsed());
+    }
+    let r = busy.join().unwrap();
+    assert_eq!(r.status, 200);
+    assert_eq!(r.body["results"].as_array().unwrap().len(), 1000);
+    server.stop();
+}
