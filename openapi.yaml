@@ -1114,6 +1114,12 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+        '422':
+          description: tune_value refused the data of the newest session; `field` names the input field
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
         '500':
           description: Internal error (the cause is in the server log)
           content:
