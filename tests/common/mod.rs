@@ -279,7 +279,7 @@ pub fn template_for(path: &str) -> Option<String> {
     best.map(|(_, t)| t)
 }
 
-fn resolve<'a>(schema: &'a Value) -> &'a Value {
+fn resolve(schema: &Value) -> &Value {
     match schema.get("$ref").and_then(Value::as_str) {
         Some(r) => {
             let name = r.rsplit('/').next().unwrap();
