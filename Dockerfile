@@ -8,7 +8,8 @@
 # The database lives on the /data volume (LEGFORCE_DB). Not built on the development
 # machine (no docker daemon there); kept minimal and conventional.
 
-FROM rust:1.85-bookworm AS build
+# Any stable toolchain at or above the dependencies' MSRV; the crate is developed on 1.95.
+FROM rust:1-bookworm AS build
 WORKDIR /src
 # Dependencies first, so source edits do not rebuild them.
 COPY Cargo.toml Cargo.lock ./
