@@ -19,7 +19,7 @@ paths:
       tags:
       - health
       summary: 'Liveness: the process answers.'
-      operationId: healthz
+      operationId: health_healthz
       responses:
         '200':
           description: Alive
@@ -41,7 +41,7 @@ paths:
         Prometheus text exposition: `legforce_http_requests_total{method,route,status}`,
         `legforce_http_request_duration_seconds` (histogram by method and route),
         `legforce_solve_seconds` (solver time of predictions), `legforce_tuning_seconds`.
-      operationId: metrics
+      operationId: health_metrics
       responses:
         '200':
           description: Prometheus text format 0.0.4
@@ -81,7 +81,7 @@ paths:
       tags:
       - health
       summary: 'Readiness: the database answers a query.'
-      operationId: readyz
+      operationId: health_readyz
       responses:
         '200':
           description: Ready
@@ -108,7 +108,7 @@ paths:
       summary: |-
         The model's 35 muscles (Table A1: group, strength, PCSA, pennation), its six leg
         coordinates with their ranges, and the API's units and sign conventions. Open without a token.
-      operationId: get
+      operationId: model_get
       responses:
         '200':
           description: The model
@@ -137,7 +137,7 @@ paths:
         `subject_id` with `"profile": "current"` (or a version number) in place of
         `subject` and `strength`; then the answer also has
         `profile_used: {subject_id, profile_id, version}`.
-      operationId: post
+      operationId: predictions_post
       requestBody:
         content:
           application/json:
@@ -210,7 +210,7 @@ paths:
         Up to 1000 predictions in one call. Always 200 when the envelope is valid: each
         result carries the status and body the single endpoint would have answered, in
         request order; a bad item fails only itself.
-      operationId: batch
+      operationId: predictions_batch
       requestBody:
         content:
           application/json:
@@ -282,7 +282,7 @@ paths:
       summary: |-
         Tunes strength from inline data (a subjects/ file's shape) and answers the result;
         nothing is stored.
-      operationId: tune_inline
+      operationId: strength_tune_inline
       requestBody:
         content:
           application/json:
@@ -352,7 +352,7 @@ paths:
       tags:
       - subjects
       summary: Lists subjects by id, `limit` (default 100, at most 1000) per page.
-      operationId: list
+      operationId: subjects_list
       parameters:
       - name: limit
         in: query
@@ -360,13 +360,15 @@ paths:
         required: false
         schema:
           type: integer
-          minimum: 0
+          maximum: 1000
+          minimum: 1
       - name: cursor
         in: query
         description: next_cursor of the previous page
         required: false
         schema:
           type: string
+          pattern: ^[0-9]+$
       responses:
         '200':
           description: A page of subjects
@@ -411,7 +413,7 @@ paths:
       tags:
       - subjects
       summary: Creates a subject. Segment lengths must be 0.5..2 times the model's baseline.
-      operationId: create
+      operationId: subjects_create
       requestBody:
         content:
           application/json:
@@ -480,7 +482,7 @@ paths:
     get:
       tags:
       - subjects
-      operationId: get
+      operationId: subjects_get
       parameters:
       - name: subject_id
         in: path
@@ -534,7 +536,7 @@ paths:
       summary: |-
         Replaces the subject's name, label and anthropometry. Stored sessions and
         profiles are kept; predictions use the new anthropometry from now on.
-      operationId: update
+      operationId: subjects_update
       parameters:
       - name: subject_id
         in: path
@@ -616,7 +618,7 @@ paths:
       tags:
       - subjects
       summary: Deletes the subject with its sessions and strength profiles.
-      operationId: delete
+      operationId: subjects_delete
       parameters:
       - name: subject_id
         in: path
@@ -664,7 +666,7 @@ paths:
     get:
       tags:
       - sessions
-      operationId: list
+      operationId: sessions_list
       parameters:
       - name: subject_id
         in: path
@@ -678,13 +680,15 @@ paths:
         required: false
         schema:
           type: integer
-          minimum: 0
+          maximum: 1000
+          minimum: 1
       - name: cursor
         in: query
         description: next_cursor of the previous page
         required: false
         schema:
           type: string
+          pattern: ^[0-9]+$
       responses:
         '200':
           description: The subject's sessions, oldest first
@@ -739,7 +743,7 @@ paths:
         header, a retry with the same key and body answers the stored session again
         (201, header `Idempotent-Replayed: true`) and stores nothing new; the same key with
         a different body is refused with 422.
-      operationId: create
+      operationId: sessions_create
       parameters:
       - name: subject_id
         in: path
@@ -829,7 +833,7 @@ paths:
     get:
       tags:
       - sessions
-      operationId: get
+      operationId: sessions_get
       parameters:
       - name: subject_id
         in: path
@@ -888,7 +892,7 @@ paths:
       tags:
       - strength
       summary: The subject's profile versions, oldest first (the cursor is a version number).
-      operationId: list
+      operationId: strength_list
       parameters:
       - name: subject_id
         in: path
@@ -902,13 +906,15 @@ paths:
         required: false
         schema:
           type: integer
-          minimum: 0
+          maximum: 1000
+          minimum: 1
       - name: cursor
         in: query
         description: next_cursor of the previous page
         required: false
         schema:
           type: string
+          pattern: ^[0-9]+$
       responses:
         '200':
           description: Profile history
@@ -960,7 +966,7 @@ paths:
       tags:
       - strength
       summary: The newest profile version; 404 when the subject has none.
-      operationId: current
+      operationId: strength_current
       parameters:
       - name: subject_id
         in: path
@@ -1013,7 +1019,7 @@ paths:
       tags:
       - strength
       summary: One profile version.
-      operationId: version
+      operationId: strength_version
       parameters:
       - name: subject_id
         in: path
@@ -1075,7 +1081,7 @@ paths:
         Tunes the subject's strength from its anthropometry and newest session (the most
         recently stored) and stores the result as a new profile version; earlier versions
         are kept. No request body. 409 when the subject has no session.
-      operationId: tune_subject
+      operationId: strength_tune_subject
       parameters:
       - name: subject_id
         in: path
@@ -1143,7 +1149,7 @@ paths:
         Starts a tuning run over every subject with a session newer than its current
         profile; the run goes on in the background (202; poll the Location). Each subject's
         profile commits on its own.
-      operationId: create
+      operationId: tuning_runs_create
       responses:
         '202':
           description: Started; Location names the run
@@ -1183,7 +1189,7 @@ paths:
       tags:
       - tuning runs
       summary: A run's status, progress and per-subject outcome.
-      operationId: get
+      operationId: tuning_runs_get
       parameters:
       - name: run_id
         in: path
@@ -1250,26 +1256,34 @@ components:
           format: double
           description: Hip to knee joint centre, cm.
           example: 42.8
+          maximum: 79.16
+          minimum: 19.79
         hip_to_hip_cm:
           type: number
           format: double
           description: Inter H-point (hip joint centre) distance, cm.
           example: 16.7
+          maximum: 33.4
+          minimum: 8.35
         leg_cm:
           type: number
           format: double
           description: Knee to ankle joint centre, cm.
           example: 41.2
+          maximum: 86
+          minimum: 21.5
         mass_kg:
           type: number
           format: double
           description: Body mass, kg (> 0).
           example: 74.4
+          exclusiveMinimum: 0
         stature_cm:
           type: number
           format: double
           description: Standing height, cm (> 0).
           example: 178.4
+          exclusiveMinimum: 0
       additionalProperties: false
     BatchItem:
       type: object
@@ -1292,9 +1306,11 @@ components:
       properties:
         requests:
           type: array
-          items:
-            $ref: '#/components/schemas/PredictionRequest'
-          description: Up to 1000 prediction requests.
+          items: {}
+          description: |-
+            Up to 1000 prediction requests (see PredictionRequest). Each item is validated
+            on its own: an invalid item, of any JSON type, gets its own 422 result.
+          maxItems: 1000
     BatchResponse:
       type: object
       required:
@@ -1315,10 +1331,13 @@ components:
           type: number
           format: double
           example: 1.0
+          maximum: 1
+          exclusiveMinimum: 0
         test:
           type: string
           description: 'A test name: an MVC test or a condition.'
           example: knee_extension
+          pattern: ^(knee_extension|knee_flexion|hip_extension|hip_flexion|hip_abduction|hip_adduction|(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90))$
       additionalProperties: false
     FieldProblem:
       type: object
@@ -1466,21 +1485,27 @@ components:
         hip_abduction:
           type: number
           format: double
+          minimum: 0
         hip_adduction:
           type: number
           format: double
+          minimum: 0
         hip_extension:
           type: number
           format: double
+          minimum: 0
         hip_flexion:
           type: number
           format: double
+          minimum: 0
         knee_extension:
           type: number
           format: double
+          minimum: 0
         knee_flexion:
           type: number
           format: double
+          minimum: 0
       additionalProperties: false
     PedalDto:
       type: object
@@ -1496,9 +1521,11 @@ components:
         force_x_N:
           type: number
           format: double
+          minimum: 0
         force_y_N:
           type: number
           format: double
+          minimum: 0
         torque_z_Nm:
           type: number
           format: double
@@ -1724,19 +1751,28 @@ components:
         ankle:
           type: number
           format: double
+          maximum: 360
+          minimum: 0
         convention:
           type: string
           description: Always "seed".
           example: seed
+          pattern: ^seed$
         hip_abduction:
           type: number
           format: double
+          maximum: 360
+          minimum: 0
         hip_flexion:
           type: number
           format: double
+          maximum: 360
+          minimum: 0
         knee:
           type: number
           format: double
+          maximum: 360
+          minimum: 0
       additionalProperties: false
     Session:
       type: object
@@ -1809,7 +1845,7 @@ components:
             type: string
         emg_max:
           type: object
-          description: 'Per EMG channel: the trial with its maximum EMG.'
+          description: 'Per EMG channel (at least one): the trial with its maximum EMG.'
           additionalProperties:
             $ref: '#/components/schemas/EmgMaxDto'
           propertyNames:
@@ -1820,12 +1856,15 @@ components:
           type:
           - string
           - 'null'
+          format: date
           description: Calendar date, `YYYY-MM-DD`.
           example: 2026-01-31
+          pattern: ^[0-9]{4}-[0-9]{2}-[0-9]{2}$
         trials:
           type: array
           items:
             $ref: '#/components/schemas/TrialDto'
+          minItems: 1
       additionalProperties: false
     SessionPage:
       type: object
@@ -1983,6 +2022,7 @@ components:
           type: string
           description: 'A condition name: `{one_foot_braking,two_foot_bracing}_{max,half}_{120,105,90}`.'
           example: one_foot_braking_max_90
+          pattern: ^(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90)$
       additionalProperties: false
     TuningChannel:
       type: object

@@ -60,3 +60,14 @@ fn every_operation_documents_units_and_problems() {
     }
     assert!(spec["info"]["description"].as_str().unwrap().contains("problem+json"));
 }
+
+#[test]
+fn operation_ids_are_unique() {
+    let mut ids = std::collections::BTreeSet::new();
+    for item in spec()["paths"].as_object().unwrap().values() {
+        for op in item.as_object().unwrap().values() {
+            let id = op["operationId"].as_str().unwrap();
+            assert!(ids.insert(id.to_string()), "duplicate operationId {id}");
+        }
+    }
+}

@@ -109,19 +109,19 @@ pub struct FieldProblem {
 #[serde(deny_unknown_fields)]
 pub struct AnthropometryDto {
     /// Body mass, kg (> 0).
-    #[schema(example = 74.4)]
+    #[schema(example = 74.4, exclusive_minimum = 0.0)]
     pub mass_kg: f64,
     /// Standing height, cm (> 0).
-    #[schema(example = 178.4)]
+    #[schema(example = 178.4, exclusive_minimum = 0.0)]
     pub stature_cm: f64,
     /// Inter H-point (hip joint centre) distance, cm.
-    #[schema(example = 16.7)]
+    #[schema(example = 16.7, minimum = 8.35, maximum = 33.4)]
     pub hip_to_hip_cm: f64,
     /// Hip to knee joint centre, cm.
-    #[schema(example = 42.8)]
+    #[schema(example = 42.8, minimum = 19.79, maximum = 79.16)]
     pub femur_cm: f64,
     /// Knee to ankle joint centre, cm.
-    #[schema(example = 41.2)]
+    #[schema(example = 41.2, minimum = 21.5, maximum = 86.0)]
     pub leg_cm: f64,
 }
 
@@ -216,11 +216,17 @@ pub struct SubjectPage {
 #[derive(Clone, Serialize, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MvcForcesDto {
+    #[schema(minimum = 0.0)]
     pub knee_extension: f64,
+    #[schema(minimum = 0.0)]
     pub knee_flexion: f64,
+    #[schema(minimum = 0.0)]
     pub hip_extension: f64,
+    #[schema(minimum = 0.0)]
     pub hip_flexion: f64,
+    #[schema(minimum = 0.0)]
     pub hip_abduction: f64,
+    #[schema(minimum = 0.0)]
     pub hip_adduction: f64,
 }
 
@@ -231,8 +237,10 @@ pub struct MvcForcesDto {
 #[serde(deny_unknown_fields)]
 pub struct PedalDto {
     #[serde(rename = "force_x_N")]
+    #[schema(minimum = 0.0)]
     pub force_x_n: f64,
     #[serde(rename = "force_y_N")]
+    #[schema(minimum = 0.0)]
     pub force_y_n: f64,
     #[serde(rename = "torque_z_Nm")]
     pub torque_z_nm: f64,
@@ -245,11 +253,15 @@ pub struct PedalDto {
 #[serde(deny_unknown_fields)]
 pub struct SeedPostureDto {
     /// Always "seed".
-    #[schema(example = "seed")]
+    #[schema(example = "seed", pattern = "^seed$")]
     pub convention: String,
+    #[schema(minimum = 0.0, maximum = 360.0)]
     pub hip_flexion: f64,
+    #[schema(minimum = 0.0, maximum = 360.0)]
     pub hip_abduction: f64,
+    #[schema(minimum = 0.0, maximum = 360.0)]
     pub knee: f64,
+    #[schema(minimum = 0.0, maximum = 360.0)]
     pub ankle: f64,
 }
 
@@ -258,7 +270,7 @@ pub struct SeedPostureDto {
 #[serde(deny_unknown_fields)]
 pub struct TrialDto {
     /// A condition name: `{one_foot_braking,two_foot_bracing}_{max,half}_{120,105,90}`.
-    #[schema(example = "one_foot_braking_max_90")]
+    #[schema(example = "one_foot_braking_max_90", pattern = "^(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90)$")]
     pub test: String,
     pub pedal: PedalDto,
     pub posture: SeedPostureDto,
@@ -269,9 +281,12 @@ pub struct TrialDto {
 #[serde(deny_unknown_fields)]
 pub struct EmgMaxDto {
     /// A test name: an MVC test or a condition.
-    #[schema(example = "knee_extension")]
+    #[schema(
+        example = "knee_extension",
+        pattern = "^(knee_extension|knee_flexion|hip_extension|hip_flexion|hip_abduction|hip_adduction|(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90))$"
+    )]
     pub test: String,
-    #[schema(example = 1.0)]
+    #[schema(example = 1.0, exclusive_minimum = 0.0, maximum = 1.0)]
     pub activation: f64,
 }
 
@@ -282,16 +297,17 @@ pub struct EmgMaxDto {
 pub struct SessionInput {
     /// Calendar date, `YYYY-MM-DD`.
     #[serde(default)]
-    #[schema(example = "2026-01-31")]
+    #[schema(example = "2026-01-31", format = Date, pattern = "^[0-9]{4}-[0-9]{2}-[0-9]{2}$")]
     pub session_date: Option<String>,
     pub mvc_forces_N: MvcForcesDto,
+    #[schema(min_items = 1)]
     pub trials: Vec<TrialDto>,
     /// Per test name (a trial's or an MVC test), per EMG channel (MG, LG, SOL, TA, RF,
     /// VL, VM, AL, BFLH, BFSH, GMED, GMAX): activation as a fraction of the channel's
     /// maximum, -0.01..1.
     #[serde(default)]
     pub emg: BTreeMap<String, BTreeMap<String, f64>>,
-    /// Per EMG channel: the trial with its maximum EMG.
+    /// Per EMG channel (at least one): the trial with its maximum EMG.
     pub emg_max: BTreeMap<String, EmgMaxDto>,
 }
 
@@ -675,8 +691,9 @@ pub struct Prediction {
 
 #[derive(Serialize, Deserialize, ToSchema)]
 pub struct BatchRequest {
-    /// Up to 1000 prediction requests.
-    #[schema(value_type = Vec<PredictionRequest>)]
+    /// Up to 1000 prediction requests (see PredictionRequest). Each item is validated
+    /// on its own: an invalid item, of any JSON type, gets its own 422 result.
+    #[schema(max_items = 1000)]
     pub requests: Vec<Value>,
 }
 

@@ -61,6 +61,11 @@ impl Modify for Standard {
         for (path, item) in api.paths.paths.iter_mut() {
             let ops = [&mut item.get, &mut item.put, &mut item.post, &mut item.delete];
             for op in ops.into_iter().flatten() {
+                // utoipa names operations after the handler fn (`list`, `get`, ...), which repeat
+                // across modules; prefix the tag so every operationId is unique.
+                if let (Some(tag), Some(id)) = (op.tags.as_ref().and_then(|t| t.first()), op.operation_id.as_mut()) {
+                    *id = format!("{}_{id}", tag.replace(' ', "_"));
+                }
                 if op.security.is_some() {
                     add(op, "401", "No token, a malformed Authorization header, or an unknown token");
                     add(op, "403", "The token lacks the scope");

@@ -62,8 +62,8 @@ pub async fn create(
 
 #[utoipa::path(get, path = "/v1/subjects/{subject_id}/sessions", tag = "sessions",
     params(("subject_id" = i64, Path),
-           ("limit" = Option<usize>, Query, description = "page size, 1..1000, default 100"),
-           ("cursor" = Option<String>, Query, description = "next_cursor of the previous page")),
+           ("limit" = Option<usize>, Query, minimum = 1, maximum = 1000, description = "page size, 1..1000, default 100"),
+           ("cursor" = Option<String>, Query, pattern = "^[0-9]+$", description = "next_cursor of the previous page")),
     responses((status = 200, description = "The subject's sessions, oldest first", body = SessionPage)),
     security(("bearer" = ["read"])))]
 pub async fn list(_: ReadAccess, State(app): State<AppState>, Path(id): Path<String>, Query(q): Query<HashMap<String, String>>) -> Result<Json<Value>, ApiError> {

@@ -58,8 +58,8 @@ pub async fn tune_subject(_: WriteAccess, State(app): State<AppState>, Path(id):
 /// The subject's profile versions, oldest first (the cursor is a version number).
 #[utoipa::path(get, path = "/v1/subjects/{subject_id}/strength-profiles", tag = "strength",
     params(("subject_id" = i64, Path),
-           ("limit" = Option<usize>, Query, description = "page size, 1..1000, default 100"),
-           ("cursor" = Option<String>, Query, description = "next_cursor of the previous page")),
+           ("limit" = Option<usize>, Query, minimum = 1, maximum = 1000, description = "page size, 1..1000, default 100"),
+           ("cursor" = Option<String>, Query, pattern = "^[0-9]+$", description = "next_cursor of the previous page")),
     responses((status = 200, description = "Profile history", body = ProfilePage)),
     security(("bearer" = ["read"])))]
 pub async fn list(_: ReadAccess, State(app): State<AppState>, Path(id): Path<String>, Query(q): Query<HashMap<String, String>>) -> Result<Json<Value>, ApiError> {

@@ -23,8 +23,8 @@ pub async fn create(_: WriteAccess, State(app): State<AppState>, JsonBody(body):
 
 /// Lists subjects by id, `limit` (default 100, at most 1000) per page.
 #[utoipa::path(get, path = "/v1/subjects", tag = "subjects",
-    params(("limit" = Option<usize>, Query, description = "page size, 1..1000, default 100"),
-           ("cursor" = Option<String>, Query, description = "next_cursor of the previous page")),
+    params(("limit" = Option<usize>, Query, minimum = 1, maximum = 1000, description = "page size, 1..1000, default 100"),
+           ("cursor" = Option<String>, Query, pattern = "^[0-9]+$", description = "next_cursor of the previous page")),
     responses((status = 200, description = "A page of subjects", body = SubjectPage)),
     security(("bearer" = ["read"])))]
 pub async fn list(_: ReadAccess, State(app): State<AppState>, Query(q): Query<HashMap<String, String>>) -> Result<Json<SubjectPage>, ApiError> {
