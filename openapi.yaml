@@ -1311,6 +1311,7 @@ components:
             Up to 1000 prediction requests (see PredictionRequest). Each item is validated
             on its own: an invalid item, of any JSON type, gets its own 422 result.
           maxItems: 1000
+      additionalProperties: false
     BatchResponse:
       type: object
       required:
@@ -1845,7 +1846,7 @@ components:
             type: string
         emg_max:
           type: object
-          description: 'Per EMG channel (at least one): the trial with its maximum EMG.'
+          description: 'Per EMG channel: the trial with its maximum EMG (tuning needs the channels of Appendix D).'
           additionalProperties:
             $ref: '#/components/schemas/EmgMaxDto'
           propertyNames:

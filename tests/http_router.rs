@@ -178,6 +178,7 @@ async fn bad_session_input_names_the_field_and_stores_nothing() {
         (edit(&|b| {
             b.as_object_mut().unwrap().remove("emg_max");
         }), "emg_max"),
+        (edit(&|b| b["emg_max"]["GMAX"]["extra"] = json!(1)), "emg_max.GMAX.extra"),
     ];
     for (body, field) in cases {
         let r = app.call("POST", &url, Some(WRITE), Some(&body)).await;

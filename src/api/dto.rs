@@ -307,7 +307,7 @@ pub struct SessionInput {
     /// maximum, -0.01..1.
     #[serde(default)]
     pub emg: BTreeMap<String, BTreeMap<String, f64>>,
-    /// Per EMG channel (at least one): the trial with its maximum EMG.
+    /// Per EMG channel: the trial with its maximum EMG (tuning needs the channels of Appendix D).
     pub emg_max: BTreeMap<String, EmgMaxDto>,
 }
 
@@ -400,9 +400,6 @@ impl SessionInput {
                     return Err(FieldError::new(f, format!("must be a fraction of the maximum within {EMG_MIN}..1, got {x}")));
                 }
             }
-        }
-        if self.emg_max.is_empty() {
-            return Err(FieldError::new("emg_max", "must name at least one channel"));
         }
         for (ch, e) in &self.emg_max {
             let p = format!("emg_max.{ch}");
@@ -690,6 +687,7 @@ pub struct Prediction {
 }
 
 #[derive(Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
 pub struct BatchRequest {
     /// Up to 1000 prediction requests (see PredictionRequest). Each item is validated
     /// on its own: an invalid item, of any JSON type, gets its own 422 result.
