@@ -759,6 +759,7 @@ paths:
           type:
           - string
           - 'null'
+          pattern: ^[!-~]{1,255}$
       requestBody:
         content:
           application/json:
@@ -1379,6 +1380,34 @@ components:
         status:
           type: string
           example: ok
+    InlinePrediction:
+      type: object
+      required:
+      - subject
+      - strength
+      - task
+      - posture
+      - pedal
+      properties:
+        criterion:
+          type:
+          - string
+          - 'null'
+          description: Recruitment criterion, e.g. "minmax".
+          example: minmax
+        pedal:
+          $ref: '#/components/schemas/PedalDto'
+        posture:
+          type: object
+          description: '`{"convention":"seed","hip_flexion":..,"hip_abduction":..,"knee":..,"ankle":..}`, degrees.'
+        strength:
+          $ref: '#/components/schemas/StrengthInput'
+        subject:
+          $ref: '#/components/schemas/AnthropometryDto'
+        task:
+          type: string
+          description: one_foot_braking or two_foot_bracing.
+          example: one_foot_braking
     ModelCoordinate:
       type: object
       required:
@@ -1577,50 +1606,13 @@ components:
           type: boolean
           description: Whether every muscle stays within its strength (max_activation <= 1).
     PredictionRequest:
-      type: object
+      oneOf:
+      - $ref: '#/components/schemas/InlinePrediction'
+      - $ref: '#/components/schemas/SubjectPrediction'
       description: |-
-        A prediction request: predict_value's request, or `subject_id` plus `profile` in place
-        of `subject` and `strength` (the service substitutes the stored anthropometry and the
-        profile's group factors).
-      required:
-      - task
-      - posture
-      - pedal
-      properties:
-        criterion:
-          type:
-          - string
-          - 'null'
-          description: Recruitment criterion, e.g. "minmax".
-          example: minmax
-        pedal:
-          $ref: '#/components/schemas/PedalDto'
-        posture:
-          type: object
-          description: '`{"convention":"seed","hip_flexion":..,"hip_abduction":..,"knee":..,"ankle":..}`, degrees.'
-        profile:
-          oneOf:
-          - type: 'null'
-          - $ref: '#/components/schemas/ProfileSelector'
-            description: 'With `subject_id`: "current" or a profile version number, instead of `strength`.'
-        strength:
-          oneOf:
-          - type: 'null'
-          - $ref: '#/components/schemas/StrengthInput'
-        subject:
-          oneOf:
-          - type: 'null'
-          - $ref: '#/components/schemas/AnthropometryDto'
-        subject_id:
-          type:
-          - integer
-          - 'null'
-          format: int64
-          description: A stored subject, instead of `subject`.
-        task:
-          type: string
-          description: one_foot_braking or two_foot_bracing.
-          example: one_foot_braking
+        A prediction request: predict_value's own request (`subject` and `strength` inline),
+        or `subject_id` with `profile` in their place (the service substitutes the stored
+        anthropometry and the profile's group factors). predict_value validates the rest.
     Problem:
       type: object
       description: RFC 9457 problem details (`application/problem+json`).
@@ -1653,6 +1645,10 @@ components:
         type:
           type: string
           description: Relative URI of the problem type, `/problems/<slug>`.
+    ProfileName:
+      type: string
+      enum:
+      - current
     ProfilePage:
       type: object
       required:
@@ -1668,8 +1664,7 @@ components:
             $ref: '#/components/schemas/StrengthProfile'
     ProfileSelector:
       oneOf:
-      - type: string
-        example: current
+      - $ref: '#/components/schemas/ProfileName'
       - type: integer
         format: int64
       description: '"current" or a profile version number (1, 2, ...).'
@@ -2007,6 +2002,35 @@ components:
           type: array
           items:
             $ref: '#/components/schemas/Subject'
+    SubjectPrediction:
+      type: object
+      required:
+      - subject_id
+      - profile
+      - task
+      - posture
+      - pedal
+      properties:
+        criterion:
+          type:
+          - string
+          - 'null'
+          example: minmax
+        pedal:
+          $ref: '#/components/schemas/PedalDto'
+        posture:
+          type: object
+        profile:
+          $ref: '#/components/schemas/ProfileSelector'
+          description: '"current" or a profile version number.'
+        subject_id:
+          type: integer
+          format: int64
+          description: A stored subject.
+          minimum: 1
+        task:
+          type: string
+          example: one_foot_braking
     TrialDto:
       type: object
       description: One braking/bracing trial of a session.

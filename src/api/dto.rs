@@ -594,17 +594,20 @@ pub struct StrengthInput {
     pub groups: GroupFactors,
 }
 
-/// A prediction request: predict_value's request, or `subject_id` plus `profile` in place
-/// of `subject` and `strength` (the service substitutes the stored anthropometry and the
-/// profile's group factors).
+/// A prediction request: predict_value's own request (`subject` and `strength` inline),
+/// or `subject_id` with `profile` in their place (the service substitutes the stored
+/// anthropometry and the profile's group factors). predict_value validates the rest.
 #[derive(Serialize, Deserialize, ToSchema)]
-pub struct PredictionRequest {
-    pub subject: Option<AnthropometryDto>,
-    pub strength: Option<StrengthInput>,
-    /// A stored subject, instead of `subject`.
-    pub subject_id: Option<i64>,
-    /// With `subject_id`: "current" or a profile version number, instead of `strength`.
-    pub profile: Option<ProfileSelector>,
+#[serde(untagged)]
+pub enum PredictionRequest {
+    Inline(InlinePrediction),
+    BySubject(SubjectPrediction),
+}
+
+#[derive(Serialize, Deserialize, ToSchema)]
+pub struct InlinePrediction {
+    pub subject: AnthropometryDto,
+    pub strength: StrengthInput,
     /// one_foot_braking or two_foot_bracing.
     #[schema(example = "one_foot_braking")]
     pub task: String,
@@ -617,13 +620,35 @@ pub struct PredictionRequest {
     pub criterion: Option<String>,
 }
 
+#[derive(Serialize, Deserialize, ToSchema)]
+pub struct SubjectPrediction {
+    /// A stored subject.
+    #[schema(minimum = 1)]
+    pub subject_id: i64,
+    /// "current" or a profile version number.
+    pub profile: ProfileSelector,
+    #[schema(example = "one_foot_braking")]
+    pub task: String,
+    #[schema(value_type = Object)]
+    pub posture: Value,
+    pub pedal: PedalDto,
+    #[schema(example = "minmax")]
+    pub criterion: Option<String>,
+}
+
 /// "current" or a profile version number (1, 2, ...).
 #[derive(Serialize, Deserialize, ToSchema)]
 #[serde(untagged)]
 pub enum ProfileSelector {
-    #[schema(example = "current")]
-    Current(String),
+    Named(ProfileName),
     Version(i64),
+}
+
+#[derive(Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum ProfileName {
+    /// The subject's newest profile version.
+    Current,
 }
 
 /// Which stored data a prediction by `subject_id` used.

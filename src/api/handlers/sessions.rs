@@ -20,7 +20,7 @@ pub const IDEMPOTENCY_KEY: &str = "idempotency-key";
 /// a different body is refused with 422.
 #[utoipa::path(post, path = "/v1/subjects/{subject_id}/sessions", tag = "sessions", request_body = SessionInput,
     params(("subject_id" = i64, Path),
-           ("Idempotency-Key" = Option<String>, Header, description = "1..255 visible ASCII characters; makes retries safe")),
+           ("Idempotency-Key" = Option<String>, Header, pattern = "^[!-~]{1,255}$", description = "1..255 visible ASCII characters; makes retries safe")),
     responses((status = 201, description = "Created (or replayed); Location names it", body = Session)),
     security(("bearer" = ["write"])))]
 pub async fn create(
