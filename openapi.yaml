@@ -1667,6 +1667,7 @@ components:
       - $ref: '#/components/schemas/ProfileName'
       - type: integer
         format: int64
+        description: A version number, 1 or more.
       description: '"current" or a profile version number (1, 2, ...).'
     ProfileUsed:
       type: object

@@ -641,6 +641,7 @@ pub struct SubjectPrediction {
 #[serde(untagged)]
 pub enum ProfileSelector {
     Named(ProfileName),
+    /// A version number, 1 or more.
     Version(i64),
 }
 

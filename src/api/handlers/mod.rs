@@ -36,7 +36,9 @@ pub fn page(q: &HashMap<String, String>) -> Result<(i64, usize), ApiError> {
     };
     let after = match q.get("cursor") {
         None => 0,
-        Some(c) => c.parse::<i64>().ok().filter(|&n| n >= 0).ok_or_else(|| ApiError::invalid("cursor", "not a cursor from a previous page"))?,
+        // Digits beyond i64 are past every id: an empty last page.
+        Some(c) if !c.is_empty() && c.bytes().all(|b| b.is_ascii_digit()) => c.parse::<i64>().unwrap_or(i64::MAX),
+        Some(_) => return Err(ApiError::invalid("cursor", "not a cursor from a previous page")),
     };
     Ok((after, limit))
 }
