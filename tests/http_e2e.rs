@@ -124,3 +124,34 @@ fn health_answers_while_solves_run() {
     assert_eq!(r.body["results"].as_array().unwrap().len(), 1000);
     server.stop();
 }
+
+/// Graceful shutdown: a request whose body is still arriving when shutdown starts is
+/// answered (and stored) before the server stops.
+#[test]
+fn shutdown_finishes_an_in_flight_request() {
+    use std::io::{Read, Write};
+    let dir = temp_dir("e2e-shutdown");
+    let db = dir.join("s.db");
+    let server = Server::start(&db);
+    let body = subject_body().to_string();
+    let (first, rest) = body.split_at(body.len() / 2);
+    let mut s = std::net::TcpStream::connect(server.addr).unwrap();
+    write!(
+        s,
+        "POST /v1/subjects HTTP/1.1\r\nHost: x\r\nAuthorization: Bearer {WRITE}\r\nContent-Type: application/json\r\nContent-Length: {}\r\n\r\n{first}",
+        body.len()
+    )
+    .unwrap();
+    s.flush().unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(200));
+    let stopper = std::thread::spawn(move || server.stop());
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    assert!(!stopper.is_finished(), "the server stopped with a request in flight");
+    s.write_all(rest.as_bytes()).unwrap();
+    let mut reply = String::new();
+    s.read_to_string(&mut reply).unwrap();
+    assert!(reply.starts_with("HTTP/1.1 201"), "{reply}");
+    stopper.join().unwrap();
+    let store = legforce::store::sqlite::SqliteStore::open(&db).unwrap();
+    assert_eq!(legforce::store::Store::count_subjects(&store).unwrap(), 1);
+}
