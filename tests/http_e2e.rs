@@ -155,3 +155,28 @@ fn shutdown_finishes_an_in_flight_request() {
     let store = legforce::store::sqlite::SqliteStore::open(&db).unwrap();
     assert_eq!(legforce::store::Store::count_subjects(&store).unwrap(), 1);
 }
+
+/// The per-request time limit: a request still unfinished after it (here a body that
+/// arrives too slowly) is answered 503 problem+json.
+#[test]
+fn a_request_over_the_time_limit_is_a_503_problem() {
+    use std::io::{Read, Write};
+    let dir = temp_dir("e2e-timeout");
+    let limits = legforce::api::Limits { request_timeout: std::time::Duration::from_millis(300), ..Default::default() };
+    let server = Server::start_with(&dir.join("t.db"), limits);
+    let body = subject_body().to_string();
+    let mut s = std::net::TcpStream::connect(server.addr).unwrap();
+    write!(
+        s,
+        "POST /v1/subjects HTTP/1.1\r\nHost: x\r\nConnection: close\r\nAuthorization: Bearer {WRITE}\r\nContent-Type: application/json\r\nContent-Length: {}\r\n\r\n{}",
+        body.len(),
+        &body[..10]
+    )
+    .unwrap();
+    let mut reply = String::new();
+    s.read_to_string(&mut reply).unwrap();
+    assert!(reply.starts_with("HTTP/1.1 503"), "{reply}");
+    assert!(reply.contains("application/problem+json") && reply.contains("/problems/timeout"), "{reply}");
+    assert_eq!(http(server.addr, "GET", "/v1/subjects", Some(READ), None).body["subjects"], json!([]));
+    server.stop();
+}

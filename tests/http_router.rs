@@ -340,15 +340,3 @@ async fn inline_tuning_and_prediction_errors_are_problems_not_5xx() {
     }
 }
 
-#[tokio::test]
-async fn a_request_over_the_time_limit_is_a_503_problem() {
-    let dir = temp_dir("timeout");
-    let store = store_with_tokens(&dir.join("t.db"));
-    let limits = legforce::api::Limits { request_timeout: std::time::Duration::ZERO, ..Default::default() };
-    let app = TestApp { router: legforce::api::app(legforce::api::AppState::new(model(), store.clone(), limits)), store, db: dir.join("t.db") };
-    // The token lookup goes to the blocking pool, so the handler cannot finish in zero time.
-    let r = app.call("GET", "/v1/subjects", Some(READ), None).await;
-    assert_eq!(r.status, 503);
-    assert!(is_problem(&r));
-    assert_eq!(r.body["type"], "/problems/timeout");
-}

@@ -162,8 +162,12 @@ pub struct Server {
 
 impl Server {
     pub fn start(db: &std::path::Path) -> Server {
+        Server::start_with(db, Limits::default())
+    }
+
+    pub fn start_with(db: &std::path::Path, limits: Limits) -> Server {
         let store = store_with_tokens(db);
-        let state = AppState::new(model(), store, Limits::default());
+        let state = AppState::new(model(), store, limits);
         let (tx, rx) = tokio::sync::oneshot::channel::<()>();
         let (addr_tx, addr_rx) = std::sync::mpsc::channel();
         let thread = std::thread::spawn(move || {
