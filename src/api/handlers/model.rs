@@ -43,7 +43,9 @@ pub fn model_info(model: &Model) -> ModelInfo {
         .enumerate()
         .map(|(index, name)| {
             let (lo, hi) = model.coordinate_range_rad(CoordinateId { side: Side::Right, index });
-            ModelCoordinate { name: name.to_string(), range_deg: [lo.to_degrees(), hi.to_degrees()] }
+            // The model stores radians to ~9 digits; 1e-6 degree is below that precision.
+            let deg = |x: f64| (x.to_degrees() * 1e6).round() / 1e6;
+            ModelCoordinate { name: name.to_string(), range_deg: [deg(lo), deg(hi)] }
         })
         .collect();
     ModelInfo { muscles, coordinates, conventions: conventions() }
