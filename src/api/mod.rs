@@ -18,9 +18,15 @@ pub use state::{AppState, Limits};
 
 use tokio::net::TcpListener;
 
-/// Serves `state` on `listener` until `shutdown` resolves, then stops accepting
-/// and lets in-flight requests finish.
+/// Serves `state` on `listener` until `shutdown` resolves, then stops accepting,
+/// lets in-flight requests finish, and asks background tuning runs to stop after
+/// their current subject.
 pub async fn serve_on(listener: TcpListener, state: AppState, shutdown: impl std::future::Future<Output = ()> + Send + 'static) -> std::io::Result<()> {
+    let bg = state.clone();
+    let shutdown = async move {
+        shutdown.await;
+        bg.stop_background();
+    };
     axum::serve(listener, app(state)).with_graceful_shutdown(shutdown).await
 }
 

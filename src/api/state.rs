@@ -4,6 +4,7 @@ use super::error::ApiError;
 use super::metrics::Metrics;
 use crate::model::Model;
 use crate::store::{Store, StoreError};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 use tokio::sync::Semaphore;
@@ -39,12 +40,22 @@ pub struct AppState {
     pub metrics: Arc<Metrics>,
     pub limits: Arc<Limits>,
     cpu: Arc<Semaphore>,
+    stopping: Arc<AtomicBool>,
 }
 
 impl AppState {
     pub fn new(model: Arc<Model>, store: Arc<dyn Store>, limits: Limits) -> AppState {
         let cpu = Arc::new(Semaphore::new(limits.cpu_workers.max(1)));
-        AppState { model, store, metrics: Arc::new(Metrics::default()), limits: Arc::new(limits), cpu }
+        AppState { model, store, metrics: Arc::new(Metrics::default()), limits: Arc::new(limits), cpu, stopping: Arc::new(AtomicBool::new(false)) }
+    }
+
+    /// Asks background work (tuning runs) to stop at its next subject.
+    pub fn stop_background(&self) {
+        self.stopping.store(true, Ordering::SeqCst);
+    }
+
+    pub fn stopping(&self) -> bool {
+        self.stopping.load(Ordering::SeqCst)
     }
 
     /// Runs a store call on the blocking pool.

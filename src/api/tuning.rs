@@ -135,11 +135,27 @@ pub fn execute_run(
     run_id: i64,
     progress: &mut dyn FnMut(usize, usize, &RunSubject),
 ) -> Result<RunRow, StoreError> {
+    execute_run_until(store, tuner, run_id, progress, &|| false)
+}
+
+/// [`execute_run`] that checks `stop` before each subject; when it says stop, the run
+/// ends as "interrupted" (the subjects done so far keep their profiles).
+pub fn execute_run_until(
+    store: &dyn Store,
+    tuner: &Tuner,
+    run_id: i64,
+    progress: &mut dyn FnMut(usize, usize, &RunSubject),
+    stop: &dyn Fn() -> bool,
+) -> Result<RunRow, StoreError> {
     let run = store.get_run(run_id)?;
     let total = run.subjects.len();
     let mut failed = false;
     let mut done = total - run.subjects.iter().filter(|s| s.status == "pending").count();
     for s in run.subjects.iter().filter(|s| s.status == "pending") {
+        if stop() {
+            store.finish_run(run_id, "interrupted")?;
+            return store.get_run(run_id);
+        }
         let outcome = match tune_subject(store, tuner, s.subject_id, Some(run_id), true) {
             Ok(Some(p)) => RunSubject { subject_id: s.subject_id, status: "succeeded".into(), profile_id: Some(p.id), error: None },
             Ok(None) => RunSubject { subject_id: s.subject_id, status: "skipped".into(), profile_id: None, error: None },
@@ -223,6 +239,17 @@ mod tests {
         }
         // A third run has nothing to do.
         assert!(start_run(&store).unwrap().subjects.is_empty());
+    }
+
+    #[test]
+    fn a_stopped_run_ends_interrupted_and_keeps_what_it_did() {
+        let (store, _ids, _dir) = setup(4);
+        let run = start_run(&store).unwrap();
+        let n = std::cell::Cell::new(0);
+        let r = execute_run_until(&store, &fake_tuner, run.id, &mut |_, _, _| n.set(n.get() + 1), &|| n.get() >= 2).unwrap();
+        assert_eq!(r.status, "interrupted");
+        assert_eq!(r.subjects.iter().filter(|s| s.status == "succeeded").count(), 2);
+        assert_eq!(store.stale_subjects().unwrap().len(), 2);
     }
 
     #[test]

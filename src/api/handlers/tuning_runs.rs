@@ -23,6 +23,7 @@ pub async fn create(_: AdminAccess, State(app): State<AppState>) -> Result<impl 
     tokio::spawn(async move {
         let store = bg.store.clone();
         let metrics = bg.metrics.clone();
+        let flag = bg.clone();
         let result = bg
             .cpu(move |model| {
                 let tuner = |v: &Value| {
@@ -31,9 +32,10 @@ pub async fn create(_: AdminAccess, State(app): State<AppState>) -> Result<impl 
                     metrics.observe_tuning(t.elapsed().as_secs_f64());
                     out
                 };
-                tuning::execute_run(store.as_ref(), &tuner, id, &mut |done, total, s| {
+                let progress = &mut |done, total, s: &crate::store::RunSubject| {
                     tracing::info!(run = id, done, total, subject = s.subject_id, status = %s.status, "tuning run progress");
-                })
+                };
+                tuning::execute_run_until(store.as_ref(), &tuner, id, progress, &|| flag.stopping())
             })
             .await;
         match result {
