@@ -46,6 +46,12 @@ fn token_create_prints_the_token_once_and_the_database_holds_only_its_hash() {
     assert!(out.status.success());
     let t2 = String::from_utf8(out.stdout).unwrap().trim().to_string();
     assert_eq!(store.token_scope(&token_hash(&t2)).unwrap(), Some(Scope::Read));
+    // Neither --db nor LEGFORCE_DB: ./legforce.db.
+    let out = bin().args(["token", "create", "--scope", "admin"]).current_dir(&dir).output().unwrap();
+    assert!(out.status.success());
+    let t3 = String::from_utf8(out.stdout).unwrap().trim().to_string();
+    let local = SqliteStore::open(&dir.join("legforce.db")).unwrap();
+    assert_eq!(local.token_scope(&token_hash(&t3)).unwrap(), Some(Scope::Admin));
 }
 
 struct Serving {
