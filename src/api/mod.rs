@@ -14,7 +14,7 @@ pub mod state;
 pub mod tuning;
 
 pub use router::app;
-pub use state::{AppState, Limits};
+pub use state::{AppState, Engine, Limits};
 
 use tokio::net::TcpListener;
 

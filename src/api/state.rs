@@ -2,7 +2,9 @@
 
 use super::error::ApiError;
 use super::metrics::Metrics;
+use crate::input::FieldError;
 use crate::model::Model;
+use serde_json::Value;
 use crate::store::{Store, StoreError};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -33,8 +35,26 @@ impl Default for Limits {
     }
 }
 
+/// A model computation on a JSON request: predict_value or tune_value.
+pub type EngineFn = fn(&Model, &Value) -> Result<Value, FieldError>;
+
+/// The computations the service calls: `tasks::predict_value` and `tuning::tune_value`
+/// (tests substitute stand-ins to exercise the service around them).
+#[derive(Clone, Copy)]
+pub struct Engine {
+    pub predict: EngineFn,
+    pub tune: EngineFn,
+}
+
+impl Default for Engine {
+    fn default() -> Self {
+        Engine { predict: crate::tasks::predict_value, tune: crate::tuning::tune_value }
+    }
+}
+
 #[derive(Clone)]
 pub struct AppState {
+    pub engine: Engine,
     pub model: Arc<Model>,
     pub store: Arc<dyn Store>,
     pub metrics: Arc<Metrics>,
@@ -46,7 +66,12 @@ pub struct AppState {
 impl AppState {
     pub fn new(model: Arc<Model>, store: Arc<dyn Store>, limits: Limits) -> AppState {
         let cpu = Arc::new(Semaphore::new(limits.cpu_workers.max(1)));
-        AppState { model, store, metrics: Arc::new(Metrics::default()), limits: Arc::new(limits), cpu, stopping: Arc::new(AtomicBool::new(false)) }
+        AppState { engine: Engine::default(), model, store, metrics: Arc::new(Metrics::default()), limits: Arc::new(limits), cpu, stopping: Arc::new(AtomicBool::new(false)) }
+    }
+
+    pub fn with_engine(mut self, engine: Engine) -> AppState {
+        self.engine = engine;
+        self
     }
 
     /// Asks background work (tuning runs) to stop at its next subject.

@@ -54,11 +54,38 @@ pub struct TestApp {
 }
 
 pub fn test_app() -> TestApp {
+    test_app_with(legforce::api::Engine::default())
+}
+
+pub fn test_app_with(engine: legforce::api::Engine) -> TestApp {
     let dir = temp_dir("router");
     let db = dir.join("t.db");
     let store = store_with_tokens(&db);
-    let state = AppState::new(model(), store.clone(), Limits::default());
+    let state = AppState::new(model(), store.clone(), Limits::default()).with_engine(engine);
     TestApp { router: legforce::api::app(state), store, db }
+}
+
+/// Stand-ins for predict_value and tune_value with their documented output shapes, so the
+/// service's success paths run before the engine lands. The stand-in prediction's first
+/// muscle force is mass_kg x knee_flexors factor, to show what the service substituted.
+pub fn standin_engine() -> legforce::api::Engine {
+    use legforce::input::FieldError;
+    fn predict(_: &Model, req: &Value) -> Result<Value, FieldError> {
+        let mass = req.pointer("/subject/mass_kg").and_then(Value::as_f64).ok_or_else(|| FieldError::new("subject.mass_kg", "is required"))?;
+        let kf = req.pointer("/strength/groups/knee_flexors").and_then(Value::as_f64).ok_or_else(|| FieldError::new("strength", "is required"))?;
+        Ok(json!({"max_activation": 0.45, "within_strength": true,
+            "muscles": [{"name": "Soleus", "side": "right", "force_N": mass * kf, "activation": 0.45, "strength_N": 2830.0 * kf}],
+            "joint_moments_Nm": {"right": {}}, "joint_reactions_N": {"right": {}}, "supports_Nm": {}, "model_posture_deg": {"right": {}},
+            "solver": {"status": "Solved", "iterations": 12, "solve_time_us": 80}}))
+    }
+    fn tune(_: &Model, input: &Value) -> Result<Value, FieldError> {
+        let k = input.pointer("/mvc_forces_N/knee_extension").and_then(Value::as_f64).ok_or_else(|| FieldError::new("mvc_forces_N", "is required"))?;
+        let n = input["conditions"].as_array().map_or(0, Vec::len) as f64;
+        let f = k / 1000.0 + n / 100.0;
+        Ok(json!({"channels": [{"channel": "RF", "trial": "knee_extension", "measured_activation": 1.0, "model_activation": f, "ratio": f}],
+            "group_factors": {"knee_flexors": f, "knee_extensors": f, "hip_abductors": f, "hip_adductors": f}, "warnings": []}))
+    }
+    legforce::api::Engine { predict, tune }
 }
 
 pub struct Reply {
@@ -166,8 +193,12 @@ impl Server {
     }
 
     pub fn start_with(db: &std::path::Path, limits: Limits) -> Server {
+        Server::start_engine(db, limits, legforce::api::Engine::default())
+    }
+
+    pub fn start_engine(db: &std::path::Path, limits: Limits, engine: legforce::api::Engine) -> Server {
         let store = store_with_tokens(db);
-        let state = AppState::new(model(), store, limits);
+        let state = AppState::new(model(), store, limits).with_engine(engine);
         let (tx, rx) = tokio::sync::oneshot::channel::<()>();
         let (addr_tx, addr_rx) = std::sync::mpsc::channel();
         let thread = std::thread::spawn(move || {

@@ -69,7 +69,8 @@ pub async fn resolve(app: &AppState, mut req: Value) -> Result<(Value, Option<Va
 
 async fn predict_one(app: &AppState, req: Value) -> Result<Value, ApiError> {
     let (req, used) = resolve(app, req).await?;
-    let mut out = app.cpu(move |model| crate::tasks::predict_value(model, &req)).await??;
+    let predict = app.engine.predict;
+    let mut out = app.cpu(move |model| predict(model, &req)).await??;
     app.metrics.observe_prediction(&out);
     if let (Some(used), Some(o)) = (used, out.as_object_mut()) {
         o.insert("profile_used".into(), used);

@@ -39,11 +39,12 @@ pub async fn tune_subject(_: WriteAccess, State(app): State<AppState>, Path(id):
     let subject_id = path_id(&id, "subject")?;
     let store = app.store.clone();
     let metrics = app.metrics.clone();
+    let tune = app.engine.tune;
     let profile = app
         .cpu(move |model| {
             let tuner = |v: &Value| {
                 let t = Instant::now();
-                let out = crate::tuning::tune_value(model, v);
+                let out = tune(model, v);
                 metrics.observe_tuning(t.elapsed().as_secs_f64());
                 out
             };
@@ -101,10 +102,11 @@ pub async fn version(_: ReadAccess, State(app): State<AppState>, Path((id, v)): 
     security(("bearer" = ["read"])))]
 pub async fn tune_inline(_: ReadAccess, State(app): State<AppState>, JsonBody(body): JsonBody) -> Result<Json<Value>, ApiError> {
     let metrics = app.metrics.clone();
+    let tune = app.engine.tune;
     let out = app
         .cpu(move |model| {
             let t = Instant::now();
-            let out = crate::tuning::tune_value(model, &body);
+            let out = tune(model, &body);
             metrics.observe_tuning(t.elapsed().as_secs_f64());
             out
         })

@@ -24,11 +24,12 @@ pub async fn create(_: AdminAccess, State(app): State<AppState>) -> Result<impl 
         let store = bg.store.clone();
         let metrics = bg.metrics.clone();
         let flag = bg.clone();
+        let tune = bg.engine.tune;
         let result = bg
             .cpu(move |model| {
                 let tuner = |v: &Value| {
                     let t = std::time::Instant::now();
-                    let out = crate::tuning::tune_value(model, v);
+                    let out = tune(model, v);
                     metrics.observe_tuning(t.elapsed().as_secs_f64());
                     out
                 };
