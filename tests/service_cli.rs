@@ -167,7 +167,8 @@ fn retune_prints_progress_and_exits_nonzero_exactly_when_a_subject_failed() {
 #[test]
 fn retune_killed_midway_leaves_a_sound_database_and_a_resumable_run() {
     let dir = temp_dir("retune-kill");
-    let db = seeded_db(&dir, 1500);
+    // Enough subjects that the progress output overflows the pipe: the child cannot finish unread.
+    let db = seeded_db(&dir, 5000);
     let (killed_run, _) = kill_retune_after(&db, 3);
     let store = SqliteStore::open(&db).unwrap();
     let c = rusqlite::Connection::open(&db).unwrap();
@@ -184,10 +185,11 @@ fn retune_killed_midway_leaves_a_sound_database_and_a_resumable_run() {
     sigterm(&s.child);
     assert!(s.child.wait().unwrap().success());
     assert_eq!(store.get_run(run).unwrap().status, "interrupted");
-    // A re-run covers every stale subject again (all of them when tuning fails).
-    let stale = store.stale_subjects().unwrap().len();
-    let (_, out) = run_retune(&db);
-    assert!(out.contains(&format!("{stale} subjects to tune")), "{}", &out[..200.min(out.len())]);
+    // What the killed run finished stays done; everything else is left for the next run.
+    let succeeded = r.subjects.iter().filter(|s| s.status == "succeeded").count();
+    assert_eq!(store.stale_subjects().unwrap().len(), 12 + 5000 - succeeded);
+    let next = legforce::api::tuning::start_run(&store).unwrap();
+    assert_eq!(next.subjects.len(), 12 + 5000 - succeeded);
 }
 
 /// Spawns `retune`, SIGKILLs it after `after` progress lines; returns the run id (None
