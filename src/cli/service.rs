@@ -58,12 +58,13 @@ pub fn serve(opts: ServeOptions) -> Result<String, String> {
     let state = AppState::new(Arc::new(Model::embedded()), Arc::new(store), limits);
     let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build().map_err(|e| format!("tokio: {e}"))?;
     rt.block_on(async move {
+        let shutdown = api::shutdown_signal();
         let listener = tokio::net::TcpListener::bind(opts.addr).await.map_err(|e| format!("{}: {e}", opts.addr))?;
         let local = listener.local_addr().map_err(|e| e.to_string())?;
         println!("listening on {local}");
         let _ = std::io::stdout().flush();
         tracing::info!(addr = %local, db = %opts.db.display(), "legforce serving");
-        api::serve_on(listener, state, api::shutdown_signal()).await.map_err(|e| format!("serve: {e}"))
+        api::serve_on(listener, state, shutdown).await.map_err(|e| format!("serve: {e}"))
     })?;
     tracing::info!("stopped");
     Ok(String::new())
