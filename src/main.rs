@@ -70,6 +70,30 @@ enum Command {
         #[arg(long)]
         model: Option<PathBuf>,
     },
+    /// The HTTP service (API v1) on an embedded SQLite database.
+    Serve {
+        #[arg(long, default_value = "127.0.0.1:8080")]
+        addr: std::net::SocketAddr,
+        /// Database file (default: $LEGFORCE_DB, then ./legforce.db).
+        #[arg(long)]
+        db: Option<PathBuf>,
+        /// Load the study's 12 subjects into an empty database.
+        #[arg(long)]
+        seed_subjects: bool,
+        /// Per-request time limit, seconds.
+        #[arg(long, default_value_t = 60)]
+        request_timeout_secs: u64,
+    },
+    /// Re-tune every subject with a session newer than its current strength profile.
+    Retune {
+        #[arg(long)]
+        db: Option<PathBuf>,
+    },
+    /// API tokens.
+    #[command(subcommand)]
+    Token(TokenCommand),
+    /// Print the service's OpenAPI document (openapi.yaml).
+    Openapi,
     /// EMG recordings to activation levels.
     Emg {
         #[command(subcommand)]
@@ -83,6 +107,19 @@ enum EmgCommand {
     Process {
         #[arg(long)]
         manifest: PathBuf,
+    },
+}
+
+#[derive(Subcommand)]
+enum TokenCommand {
+    /// Create a token and print it (only this once; the database keeps its hash).
+    Create {
+        #[arg(long)]
+        scope: String,
+        #[arg(long)]
+        db: Option<PathBuf>,
+        #[arg(long)]
+        label: Option<String>,
     },
 }
 
@@ -105,10 +142,23 @@ fn main() -> ExitCode {
             .map(|s| serde_json::to_string_pretty(&s).expect("JSON values serialize")),
         Command::Tune { subject, model } => cli::load_model(model.as_deref())
             .and_then(|m| cli::read_input(&subject).and_then(|t| cli::tune::run(&m, &t).map_err(|e| e.to_string()))),
+        Command::Serve { addr, db, seed_subjects, request_timeout_secs } => cli::service::serve(cli::service::ServeOptions {
+            addr,
+            db: cli::service::db_path(db.as_deref()),
+            seed_subjects,
+            request_timeout: std::time::Duration::from_secs(request_timeout_secs),
+        }),
+        Command::Retune { db } => cli::service::retune(&cli::service::db_path(db.as_deref())),
+        Command::Token(TokenCommand::Create { scope, db, label }) => {
+            cli::service::token_create(&cli::service::db_path(db.as_deref()), &scope, label.as_deref())
+        }
+        Command::Openapi => cli::service::openapi(),
     };
     match result {
         Ok(out) => {
-            println!("{out}");
+            if !out.is_empty() {
+                println!("{out}");
+            }
             ExitCode::SUCCESS
         }
         Err(e) => {

@@ -6,6 +6,7 @@ pub mod import_osim;
 pub mod moment_arms;
 pub mod predict;
 pub mod tune;
+pub mod service;
 
 use crate::model::Model;
 use std::path::Path;
