@@ -1482,6 +1482,8 @@ components:
       - force_N
       - activation
       - strength_N
+      - length_m
+      - mass_kg
       properties:
         activation:
           type: number
@@ -1491,6 +1493,19 @@ components:
           type: number
           format: double
           description: Muscle force, N (>= 0).
+        group:
+          type:
+          - string
+          - 'null'
+          description: 'Table 4-1 strength group (null: Piriformis).'
+        length_m:
+          type: number
+          format: double
+          description: Muscle-tendon path length at the posture, m.
+        mass_kg:
+          type: number
+          format: double
+          description: Muscle mass at the posture, 1056 kg/m^3 x PCSA x cos(pennation) x length, kg.
         name:
           type: string
           example: Soleus
@@ -1571,8 +1586,13 @@ components:
       - joint_reactions_N
       - supports_Nm
       - model_posture_deg
+      - muscle_joint_forces_N
+      - criterion
       - solver
       properties:
+        criterion:
+          type: string
+          description: 'The recruitment criterion used: minmax, minmax_lexicographic, polynomial2 or polynomial3.'
         joint_moments_Nm:
           type: object
           description: |-
@@ -1588,10 +1608,18 @@ components:
         model_posture_deg:
           type: object
           description: The posture as OpenSim coordinates, degrees, per side.
+        muscle_joint_forces_N:
+          type: object
+          description: 'Per side, per joint (hip, knee, ankle): the part of the joint force that muscle tension alone produces [x, y, z], N.'
         muscles:
           type: array
           items:
             $ref: '#/components/schemas/MuscleForce'
+        plate_reactions:
+          type:
+          - object
+          - 'null'
+          description: 'Per side: free footplate reactions (force_z_N, moment_x_Nm, moment_y_Nm) when `supports` is "cartesian".'
         profile_used:
           oneOf:
           - type: 'null'
@@ -1599,9 +1627,19 @@ components:
             description: Present when the request named `subject_id`.
         solver:
           $ref: '#/components/schemas/SolverInfo'
+        subject:
+          type:
+          - object
+          - 'null'
+          description: 'The subject the model was scaled to: mass_kg, stature_cm, segment_lengths_m.'
         supports_Nm:
           type: object
           description: Moments carried by supports rather than muscles, N·m.
+        task:
+          type:
+          - string
+          - 'null'
+          description: The task, for task requests.
         within_strength:
           type: boolean
           description: Whether every muscle stays within its strength (max_activation <= 1).
@@ -1882,7 +1920,13 @@ components:
       - status
       - iterations
       - solve_time_us
+      - geometry_time_us
+      - stages
       properties:
+        geometry_time_us:
+          type: number
+          format: double
+          description: Kinematics, lengths, moment arms and load Jacobians, microseconds.
         iterations:
           type: integer
           format: int32
@@ -1890,9 +1934,41 @@ components:
         solve_time_us:
           type: number
           format: double
+          description: Recruitment time summed over the legs, microseconds.
+        stages:
+          type: array
+          items:
+            $ref: '#/components/schemas/SolverStage'
         status:
           type: string
           description: The solver outcome, e.g. "Solved".
+    SolverStage:
+      type: object
+      description: One interior-point solve of the recruitment.
+      required:
+      - side
+      - name
+      - status
+      - iterations
+      - time_us
+      properties:
+        iterations:
+          type: integer
+          format: int32
+          minimum: 0
+        name:
+          type: string
+          description: e.g. minmax-lp, min-norm-soc, lex-level-2, elastic-feasibility.
+        side:
+          type: string
+          description: right or left.
+        status:
+          type: string
+          description: Clarabel's status, e.g. Solved.
+        time_us:
+          type: number
+          format: double
+          description: Setup plus solve time, microseconds.
     StrengthInput:
       type: object
       description: '`{"groups": GroupFactors}`: strength factors to apply.'
@@ -2059,16 +2135,35 @@ components:
       - measured_activation
       - model_activation
       - ratio
+      - group
+      - beta
+      - at_max_level
+      - used
+      - muscle_activations
       properties:
+        at_max_level:
+          type: boolean
+          description: Whether the channel's muscle sits at the min/max level (within 1e-4 relative of beta).
+        beta:
+          type: number
+          format: double
+          description: The trial's min/max level (largest activation), dimensionless; may exceed 1.
         channel:
           type: string
           example: RF
+        group:
+          type: string
+          description: Table 4-1 group the channel tunes.
+          example: knee_extensors
         measured_activation:
           type: number
           format: double
         model_activation:
           type: number
           format: double
+        muscle_activations:
+          type: object
+          description: Activation of each model muscle behind the channel, dimensionless.
         ratio:
           type: number
           format: double
@@ -2077,6 +2172,14 @@ components:
           type: string
           description: The test simulated (the channel's emg_max trial).
           example: knee_extension
+        trial_label:
+          type:
+          - string
+          - 'null'
+          description: The study's own label of the trial (Appendix D), when given.
+        used:
+          type: boolean
+          description: 'Whether the ratio enters the group factor (false: the muscle is idle in its trial).'
     TuningInput:
       type: object
       description: 'tune_value''s input: the shape of a `subjects/subjectNN.json` file (see subjects/README.md).'

@@ -62,7 +62,7 @@ fn stored_data_survives_a_restart_over_real_http() {
 /// The whole flow: subject, two sessions, tune, predict with profile current, restart,
 /// and the same prediction again. Needs predict_value and tune_value.
 #[test]
-fn tune_predict_restart_gives_the_identical_prediction_needs_engine() {
+fn tune_predict_restart_gives_the_identical_prediction_with_the_engine() {
     let dir = temp_dir("e2e-engine");
     let db = dir.join("e2e.db");
     let server = Server::start(&db);

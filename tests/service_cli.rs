@@ -230,7 +230,7 @@ fn kill_retune_after(db: &Path, after: usize) -> (Option<i64>, Vec<(i64, i64)>) 
 /// kill -9 during `retune`, re-run: every profile reported before the kill is kept, the
 /// re-run tunes the rest, and no subject ends with two profiles. Needs tune_value.
 #[test]
-fn retune_sigkill_midway_loses_and_duplicates_no_profile_needs_engine() {
+fn retune_sigkill_midway_loses_and_duplicates_no_profile_with_the_engine() {
     let dir = temp_dir("retune-kill-engine");
     let db = seeded_db(&dir, 300);
     let (killed, succeeded) = kill_retune_after(&db, 20);

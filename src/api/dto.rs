@@ -476,6 +476,21 @@ pub struct TuningChannel {
     pub model_activation: f64,
     /// model_activation / measured_activation.
     pub ratio: f64,
+    /// Table 4-1 group the channel tunes.
+    #[schema(example = "knee_extensors")]
+    pub group: String,
+    /// The trial's min/max level (largest activation), dimensionless; may exceed 1.
+    pub beta: f64,
+    /// Whether the channel's muscle sits at the min/max level (within 1e-4 relative of beta).
+    pub at_max_level: bool,
+    /// Whether the ratio enters the group factor (false: the muscle is idle in its trial).
+    pub used: bool,
+    /// Activation of each model muscle behind the channel, dimensionless.
+    #[schema(value_type = Object)]
+    pub muscle_activations: Value,
+    /// The study's own label of the trial (Appendix D), when given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trial_label: Option<String>,
 }
 
 /// tune_value's output.
@@ -674,6 +689,26 @@ pub struct MuscleForce {
     /// The strength used (Table A1 times the group factor), N.
     #[serde(rename = "strength_N")]
     pub strength_n: f64,
+    /// Table 4-1 strength group (null: Piriformis).
+    pub group: Option<String>,
+    /// Muscle-tendon path length at the posture, m.
+    pub length_m: f64,
+    /// Muscle mass at the posture, 1056 kg/m^3 x PCSA x cos(pennation) x length, kg.
+    pub mass_kg: f64,
+}
+
+/// One interior-point solve of the recruitment.
+#[derive(Serialize, Deserialize, ToSchema)]
+pub struct SolverStage {
+    /// right or left.
+    pub side: String,
+    /// e.g. minmax-lp, min-norm-soc, lex-level-2, elastic-feasibility.
+    pub name: String,
+    /// Clarabel's status, e.g. Solved.
+    pub status: String,
+    pub iterations: u32,
+    /// Setup plus solve time, microseconds.
+    pub time_us: f64,
 }
 
 #[derive(Serialize, Deserialize, ToSchema)]
@@ -681,7 +716,11 @@ pub struct SolverInfo {
     /// The solver outcome, e.g. "Solved".
     pub status: String,
     pub iterations: u32,
+    /// Recruitment time summed over the legs, microseconds.
     pub solve_time_us: f64,
+    /// Kinematics, lengths, moment arms and load Jacobians, microseconds.
+    pub geometry_time_us: f64,
+    pub stages: Vec<SolverStage>,
 }
 
 /// predict_value's response.
@@ -706,6 +745,22 @@ pub struct Prediction {
     /// The posture as OpenSim coordinates, degrees, per side.
     #[schema(value_type = Object)]
     pub model_posture_deg: Value,
+    /// Per side, per joint (hip, knee, ankle): the part of the joint force that muscle tension alone produces [x, y, z], N.
+    #[schema(value_type = Object)]
+    pub muscle_joint_forces_N: Value,
+    /// Per side: free footplate reactions (force_z_N, moment_x_Nm, moment_y_Nm) when `supports` is "cartesian".
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(value_type = Option<Object>)]
+    pub plate_reactions: Option<Value>,
+    /// The recruitment criterion used: minmax, minmax_lexicographic, polynomial2 or polynomial3.
+    pub criterion: String,
+    /// The task, for task requests.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub task: Option<String>,
+    /// The subject the model was scaled to: mass_kg, stature_cm, segment_lengths_m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(value_type = Option<Object>)]
+    pub subject: Option<Value>,
     pub solver: SolverInfo,
     /// Present when the request named `subject_id`.
     #[serde(default, skip_serializing_if = "Option::is_none")]

@@ -74,15 +74,17 @@ pub fn standin_engine() -> legforce::api::Engine {
         let mass = req.pointer("/subject/mass_kg").and_then(Value::as_f64).ok_or_else(|| FieldError::new("subject.mass_kg", "is required"))?;
         let kf = req.pointer("/strength/groups/knee_flexors").and_then(Value::as_f64).ok_or_else(|| FieldError::new("strength", "is required"))?;
         Ok(json!({"max_activation": 0.45, "within_strength": true,
-            "muscles": [{"name": "Soleus", "side": "right", "force_N": mass * kf, "activation": 0.45, "strength_N": 2830.0 * kf}],
-            "joint_moments_Nm": {"right": {}}, "joint_reactions_N": {"right": {}}, "supports_Nm": {}, "model_posture_deg": {"right": {}},
-            "solver": {"status": "Solved", "iterations": 12, "solve_time_us": 80}}))
+            "criterion": "minmax",
+            "muscles": [{"name": "Soleus", "side": "right", "force_N": mass * kf, "activation": 0.45, "strength_N": 2830.0 * kf, "group": "knee_flexors", "length_m": 0.3, "mass_kg": 1.5}],
+            "joint_moments_Nm": {"right": {}}, "joint_reactions_N": {"right": {}}, "muscle_joint_forces_N": {"right": {}}, "supports_Nm": {}, "model_posture_deg": {"right": {}},
+            "solver": {"status": "Solved", "iterations": 12, "solve_time_us": 80, "geometry_time_us": 8, "stages": []}}))
     }
     fn tune(_: &Model, input: &Value) -> Result<Value, FieldError> {
         let k = input.pointer("/mvc_forces_N/knee_extension").and_then(Value::as_f64).ok_or_else(|| FieldError::new("mvc_forces_N", "is required"))?;
         let n = input["conditions"].as_array().map_or(0, Vec::len) as f64;
         let f = k / 1000.0 + n / 100.0;
-        Ok(json!({"channels": [{"channel": "RF", "trial": "knee_extension", "measured_activation": 1.0, "model_activation": f, "ratio": f}],
+        Ok(json!({"channels": [{"channel": "RF", "trial": "knee_extension", "measured_activation": 1.0, "model_activation": f, "ratio": f,
+                "group": "knee_extensors", "beta": f, "at_max_level": true, "used": true, "muscle_activations": {"RectusFemoris": f}}],
             "group_factors": {"knee_flexors": f, "knee_extensors": f, "hip_abductors": f, "hip_adductors": f}, "warnings": []}))
     }
     legforce::api::Engine { predict, tune }
@@ -273,6 +275,12 @@ pub fn is_problem(r: &Reply) -> bool {
 pub fn without_timings(mut v: Value) -> Value {
     if let Some(s) = v.get_mut("solver").and_then(Value::as_object_mut) {
         s.remove("solve_time_us");
+        s.remove("geometry_time_us");
+        if let Some(stages) = s.get_mut("stages").and_then(Value::as_array_mut) {
+            for st in stages.iter_mut().filter_map(Value::as_object_mut) {
+                st.remove("time_us");
+            }
+        }
     }
     v
 }
