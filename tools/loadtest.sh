@@ -26,6 +26,9 @@ cat >"$WORK/predict.json" <<'JSON'
  "task":"one_foot_braking","posture":{"convention":"seed","hip_flexion":121.5,"hip_abduction":94.6,"knee":144.3,"ankle":88.7},
  "pedal":{"force_x_N":603.1,"force_y_N":347.6,"torque_z_Nm":33.6},"criterion":"minmax"}
 JSON
+echo "== GET /healthz while the predictions run (1 connection, $N requests), results after"
+target/release/examples/loadgen --url "http://$ADDR/healthz" --requests "$N" --concurrency 1 --max-seconds "$T" >"$WORK/health_under_load.txt" 2>&1 &
+HPID=$!
 echo "== POST /v1/predictions ($N requests, concurrency $C, at most ${T}s)"
 if command -v oha >/dev/null; then
   oha --no-tui -n "$N" -c "$C" -z "${T}s" -m POST -H "Authorization: Bearer $TOKEN" -T application/json \
@@ -34,7 +37,10 @@ else
   target/release/examples/loadgen --url "http://$ADDR/v1/predictions" --token "$TOKEN" --body "$WORK/predict.json" \
       --requests "$N" --concurrency "$C" --max-seconds "$T"
 fi
-echo "== GET /healthz ($N requests)"
+wait $HPID || true
+echo "== GET /healthz under that load"
+cat "$WORK/health_under_load.txt"
+echo "== GET /healthz alone ($N requests)"
 target/release/examples/loadgen --url "http://$ADDR/healthz" --requests "$N" --concurrency "$C" --max-seconds "$T"
 echo "== solve times from /metrics"
 curl -s -H "Authorization: Bearer $TOKEN" "http://$ADDR/metrics" | grep -E '^legforce_solve_seconds_(sum|count)' || true
