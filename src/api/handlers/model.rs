@@ -9,12 +9,14 @@ use std::collections::BTreeMap;
 pub fn conventions() -> BTreeMap<String, String> {
     [
         ("units", "SI at the edges with the unit in the field name: forces N (_N), moments N·m (_Nm), lengths cm (_cm), mass kg (_kg), angles degrees (_deg)."),
-        ("posture.seed", "The study's convention (Appendix C, Table 4-3), degrees as printed: hip_flexion and hip_abduction are the study's hip angles, knee is the included knee angle (180 = straight leg), ankle is the foot-shank angle."),
+        ("posture.seed", "The study's included angles (Appendix C, Table 4-3), degrees: hip_flexion is the thigh against the torso line, hip_abduction the thigh splay angle (90 = none), knee the included knee angle (180 = straight), ankle the shank-foot angle. With the pelvis tilted +10 deg (the 100-degree seatback): model hip_flexion = 180 - hip_flexion, hip_adduction = 90 - hip_abduction, knee_angle = -(180 - knee), ankle_angle = 90 - ankle, hip_rotation = subtalar_angle = 0."),
+        ("frame", "World frame X forward, Y up, Z to the right; gravity 9.80665 m/s^2 along -Y; the pelvis fixed (tilted +10 deg about +Z in the braking/bracing tasks)."),
         ("coordinates", "Model coordinates are OpenSim gait2392's, signs as OpenSim: hip_flexion + flexion, hip_adduction + adduction, hip_rotation + internal rotation, knee_angle 0 straight and negative in flexion, ankle_angle + dorsiflexion, subtalar_angle + inversion."),
-        ("pedal", "Foot-plate loads as the study's Appendix C: force_x_N (fore-aft) and force_y_N (vertical), N; torque_z_Nm about the plate's lateral axis at the foot centre, N·m. Two-foot bracing loads are the plate totals; half goes to each foot."),
+        ("pedal", "What the subject exerts on the footplate (Appendix C), plate frame X forward, Y down, Z to the left: force_x_N, force_y_N (N), torque_z_Nm at the foot centre (N·m). The load on the right foot is the reaction: force (-Fx, +Fy, 0) in the world frame and moment +Mz about world +Z, at calcaneus (0.12, -0.01, 0) m; the left foot is the mirror image. Two-foot bracing: the plate totals, half to each foot."),
         ("strength", "Muscle strength (maximum isometric force) from Table A1, N, times the subject's Table 4-1 group factor; activation = force / strength; within_strength when every activation <= 1."),
         ("sides", "Muscles and coordinates are per side (right, left); names here carry no side suffix."),
-        ("joint_reactions_N", "Per side and joint (hip, knee, ankle): [x, y, z] reaction force, N, as tasks::predict_value defines its frame."),
+        ("joint_moments_Nm", "Per side and coordinate: the moments the muscles produce, C f, N·m, OpenSim signs (moment arm r = -dL/dq); supports_Nm: the free reactions of seat and footplate on the coordinates they hold; C f + supports = the demand of loads and segment weights."),
+        ("joint_reactions_N", "Per side and joint (hip, knee, ankle): [x, y, z] in the world frame, N: the force the proximal segment exerts on the distal one (pelvis on femur, femur on tibia, tibia on talus); muscle_joint_forces_N: the part muscle tension alone produces."),
     ]
     .into_iter()
     .map(|(k, v)| (k.to_string(), v.to_string()))
