@@ -8,7 +8,7 @@ info:
 
     Authentication: `Authorization: Bearer <token>`, scopes read < write < admin (each implies the ones before). Open without a token: /healthz, /readyz, GET /v1/model. A missing or unknown token is 401, a token without the scope 403, decided before the body is read.
 
-    Limits: JSON bodies up to 2 MiB (413), a per-request time limit (503), at most 1000 requests per batch.
+    Limits: JSON bodies up to 2 MiB (413; POST /v1/subjects/{subject_id}/emg-sessions: 64 MiB), a per-request time limit (503), at most 1000 requests per batch.
   license:
     name: MIT
     identifier: MIT
@@ -643,6 +643,102 @@ paths:
                 $ref: '#/components/schemas/Problem'
         '404':
           description: No such subject, session, profile or run
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '500':
+          description: Internal error (the cause is in the server log)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The request took longer than the time limit, or the database is unreachable
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+      security:
+      - bearer:
+        - write
+  /v1/subjects/{subject_id}/emg-sessions:
+    post:
+      tags:
+      - sessions
+      summary: |-
+        Processes raw EMG recordings (C3D or CSV) into a session and stores it with its
+        provenance. The manifest must record all six MVC tests (a session needs every
+        MVC force); each condition it records needs its entry in `trials`. The body may be
+        up to 64 MiB (other routes: 2 MiB). `Idempotency-Key` works as for sessions.
+      operationId: sessions_create_from_emg
+      parameters:
+      - name: subject_id
+        in: path
+        required: true
+        schema:
+          type: integer
+          format: int64
+      - name: Idempotency-Key
+        in: header
+        description: 1..255 visible ASCII characters; makes retries safe
+        required: false
+        schema:
+          type:
+          - string
+          - 'null'
+          pattern: ^[!-~]{1,255}$
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/EmgUploadInput'
+        required: true
+      responses:
+        '201':
+          description: Processed and stored (or replayed); Location names the session
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Session'
+        '400':
+          description: Malformed JSON (including numbers beyond f64 such as 1e309)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '401':
+          description: No token, a malformed Authorization header, or an unknown token
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '403':
+          description: The token lacks the scope
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '404':
+          description: No such subject, session, profile or run
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body over 64 MiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Content-Type is not JSON
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: 'A bad field, file or recording (`field`: `files.<name>`, `manifest...` or `trials...`); nothing stored'
           content:
             application/problem+json:
               schema:
@@ -1322,6 +1418,37 @@ components:
           type: array
           items:
             $ref: '#/components/schemas/BatchItem'
+    EmgManifestDto:
+      type: object
+      description: 'The EMG manifest (docs/emg.md): the session date, what each analog label is, and the recordings.'
+      required:
+      - session_date
+      - channels
+      - recordings
+      properties:
+        channels:
+          type: object
+          description: |-
+            Analog label (C3D `ANALOG:LABELS` entry or CSV header) -> one of the 12 EMG channel
+            names (MG, LG, SOL, TA, RF, VL, VM, AL, BFLH, BFSH, GMED, GMAX) or `force`.
+          additionalProperties:
+            type: string
+          propertyNames:
+            type: string
+          example:
+            EMG1: MG
+            Fx: force
+        recordings:
+          type: array
+          items:
+            $ref: '#/components/schemas/EmgRecordingDto'
+          minItems: 1
+        session_date:
+          type: string
+          format: date
+          example: 2026-01-31
+          pattern: ^[0-9]{4}-[0-9]{2}-[0-9]{2}$
+      additionalProperties: false
     EmgMaxDto:
       type: object
       description: Where a channel's maximum EMG was recorded, and the measured activation there (0..1].
@@ -1340,6 +1467,125 @@ components:
           description: 'A test name: an MVC test or a condition.'
           example: knee_extension
           pattern: ^(knee_extension|knee_flexion|hip_extension|hip_flexion|hip_abduction|hip_adduction|(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90))$
+      additionalProperties: false
+    EmgProcessing:
+      type: object
+      description: A processed EMG session (`legforce emg process`'s output, docs/emg.md).
+      required:
+      - trials
+      - channel_max
+      - sources
+      - notes
+      properties:
+        channel_max:
+          type: object
+          description: 'Per EMG channel (all 12): the test holding its maximum (activation 1.0).'
+          additionalProperties:
+            $ref: '#/components/schemas/EmgMaxDto'
+          propertyNames:
+            type: string
+        notes:
+          type: array
+          items:
+            type: string
+        sources:
+          type: array
+          items:
+            $ref: '#/components/schemas/EmgSource'
+        trials:
+          type: array
+          items:
+            $ref: '#/components/schemas/EmgTrialResult'
+    EmgRecordingDto:
+      type: object
+      description: One recording of an EMG manifest.
+      required:
+      - file
+      - test
+      - repetition
+      properties:
+        file:
+          type: string
+          description: 'The file''s name: a key of the upload''s `files`; `.csv` or `.c3d` (any case).'
+          example: mvc_knee_ext_1.csv
+        repetition:
+          type: integer
+          format: int32
+          example: 1
+          minimum: 0
+        test:
+          type: string
+          description: An MVC test or a condition name.
+          example: knee_extension
+      additionalProperties: false
+    EmgSource:
+      type: object
+      description: A raw file that went into a session, with its SHA-256.
+      required:
+      - file
+      - sha256
+      properties:
+        file:
+          type: string
+        sha256:
+          type: string
+          description: SHA-256 of the raw file's bytes (the decoded upload), lowercase hex.
+          pattern: ^[0-9a-f]{64}$
+    EmgTrialResult:
+      type: object
+      description: 'One test of a processed EMG session: repetitions averaged, activations normalized.'
+      required:
+      - test
+      - repetitions
+      - force_N
+      - activation
+      properties:
+        activation:
+          type: object
+          description: 'Per EMG channel: the window mean of its envelope over the channel''s session maximum, 0..1.'
+          additionalProperties:
+            type: number
+            format: double
+          propertyNames:
+            type: string
+        force_N:
+          type: number
+          format: double
+          description: Hold-window mean force (absolute), N, averaged over the repetitions.
+        repetitions:
+          type: integer
+          minimum: 0
+        test:
+          type: string
+          example: knee_extension
+    EmgUploadInput:
+      type: object
+      description: |-
+        An EMG session as raw recordings: the manifest, every file it lists (base64 of the
+        raw C3D or CSV bytes, keyed by the manifest's file name), and the pedal loads and
+        postures of the braking/bracing conditions (not in the EMG files). Up to 64 MiB.
+      required:
+      - manifest
+      - files
+      properties:
+        files:
+          type: object
+          description: File name (as in `manifest.recordings[].file`) -> base64 (standard alphabet, padded) of its bytes.
+          additionalProperties:
+            type: string
+          propertyNames:
+            type: string
+          example:
+            mvc_knee_ext_1.csv: dGltZV9zLEVNRzEsRngK...
+        manifest:
+          $ref: '#/components/schemas/EmgManifestDto'
+        trials:
+          type: array
+          items:
+            $ref: '#/components/schemas/TrialDto'
+          description: |-
+            The session's trials (as in a session): one per condition recorded in the
+            manifest, and optionally further conditions without EMG. A session holds at least one.
       additionalProperties: false
     FieldProblem:
       type: object
@@ -1839,6 +2085,13 @@ components:
             $ref: '#/components/schemas/EmgMaxDto'
           propertyNames:
             type: string
+        emg_processing:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/EmgProcessing'
+            description: |-
+              Present on sessions uploaded as raw EMG (`POST .../emg-sessions`): the processed
+              session they were built from, with the SHA-256 of every raw file.
         id:
           type: integer
           format: int64

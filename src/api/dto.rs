@@ -433,6 +433,10 @@ pub struct Session {
     pub trials: Vec<TrialDto>,
     pub emg: BTreeMap<String, BTreeMap<String, f64>>,
     pub emg_max: BTreeMap<String, EmgMaxDto>,
+    /// Present on sessions uploaded as raw EMG (`POST .../emg-sessions`): the processed
+    /// session they were built from, with the SHA-256 of every raw file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub emg_processing: Option<EmgProcessing>,
 }
 
 pub fn session_json(r: &SessionRow) -> Value {
@@ -442,7 +446,100 @@ pub fn session_json(r: &SessionRow) -> Value {
             v[k] = x.clone();
         }
     }
+    if let Some(p) = &r.emg_processing {
+        v["emg_processing"] = p.clone();
+    }
     v
+}
+
+// ---------------------------------------------------------------------------
+// EMG uploads (documented here; processed by emg::process_session)
+// ---------------------------------------------------------------------------
+
+/// One recording of an EMG manifest.
+#[derive(Clone, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EmgRecordingDto {
+    /// The file's name: a key of the upload's `files`; `.csv` or `.c3d` (any case).
+    #[schema(example = "mvc_knee_ext_1.csv")]
+    pub file: String,
+    /// An MVC test or a condition name.
+    #[schema(example = "knee_extension")]
+    pub test: String,
+    #[schema(example = 1, minimum = 0)]
+    pub repetition: u32,
+}
+
+/// The EMG manifest (docs/emg.md): the session date, what each analog label is, and the recordings.
+#[derive(Clone, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EmgManifestDto {
+    #[schema(example = "2026-01-31", format = Date, pattern = "^[0-9]{4}-[0-9]{2}-[0-9]{2}$")]
+    pub session_date: String,
+    /// Analog label (C3D `ANALOG:LABELS` entry or CSV header) -> one of the 12 EMG channel
+    /// names (MG, LG, SOL, TA, RF, VL, VM, AL, BFLH, BFSH, GMED, GMAX) or `force`.
+    #[schema(example = json!({"EMG1": "MG", "Fx": "force"}))]
+    pub channels: BTreeMap<String, String>,
+    #[schema(min_items = 1)]
+    pub recordings: Vec<EmgRecordingDto>,
+}
+
+impl From<EmgManifestDto> for crate::emg::Manifest {
+    fn from(m: EmgManifestDto) -> Self {
+        crate::emg::Manifest {
+            session_date: m.session_date,
+            channels: m.channels,
+            recordings: m.recordings.into_iter().map(|r| crate::emg::RecordingEntry { file: r.file, test: r.test, repetition: r.repetition }).collect(),
+        }
+    }
+}
+
+/// An EMG session as raw recordings: the manifest, every file it lists (base64 of the
+/// raw C3D or CSV bytes, keyed by the manifest's file name), and the pedal loads and
+/// postures of the braking/bracing conditions (not in the EMG files). Up to 64 MiB.
+#[derive(Clone, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EmgUploadInput {
+    pub manifest: EmgManifestDto,
+    /// File name (as in `manifest.recordings[].file`) -> base64 (standard alphabet, padded) of its bytes.
+    #[schema(example = json!({"mvc_knee_ext_1.csv": "dGltZV9zLEVNRzEsRngK..."}))]
+    pub files: BTreeMap<String, String>,
+    /// The session's trials (as in a session): one per condition recorded in the
+    /// manifest, and optionally further conditions without EMG. A session holds at least one.
+    #[serde(default)]
+    pub trials: Vec<TrialDto>,
+}
+
+/// One test of a processed EMG session: repetitions averaged, activations normalized.
+#[derive(Serialize, Deserialize, ToSchema)]
+#[allow(non_snake_case)]
+pub struct EmgTrialResult {
+    #[schema(example = "knee_extension")]
+    pub test: String,
+    pub repetitions: usize,
+    /// Hold-window mean force (absolute), N, averaged over the repetitions.
+    pub force_N: f64,
+    /// Per EMG channel: the window mean of its envelope over the channel's session maximum, 0..1.
+    pub activation: BTreeMap<String, f64>,
+}
+
+/// A raw file that went into a session, with its SHA-256.
+#[derive(Serialize, Deserialize, ToSchema)]
+pub struct EmgSource {
+    pub file: String,
+    /// SHA-256 of the raw file's bytes (the decoded upload), lowercase hex.
+    #[schema(pattern = "^[0-9a-f]{64}$")]
+    pub sha256: String,
+}
+
+/// A processed EMG session (`legforce emg process`'s output, docs/emg.md).
+#[derive(Serialize, Deserialize, ToSchema)]
+pub struct EmgProcessing {
+    pub trials: Vec<EmgTrialResult>,
+    /// Per EMG channel (all 12): the test holding its maximum (activation 1.0).
+    pub channel_max: BTreeMap<String, EmgMaxDto>,
+    pub sources: Vec<EmgSource>,
+    pub notes: Vec<String>,
 }
 
 #[derive(Serialize, Deserialize, ToSchema)]

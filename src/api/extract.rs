@@ -71,23 +71,39 @@ impl FromRequest<AppState> for JsonBody {
     type Rejection = ApiError;
 
     async fn from_request(req: Request, state: &AppState) -> Result<Self, ApiError> {
-        let json_type = req
-            .headers()
-            .get(header::CONTENT_TYPE)
-            .and_then(|v| v.to_str().ok())
-            .map(|v| v.split(';').next().unwrap_or("").trim().to_ascii_lowercase())
-            .is_some_and(|m| m == "application/json" || (m.starts_with("application/") && m.ends_with("+json")));
-        if !json_type {
-            return Err(ApiError::UnsupportedMediaType);
-        }
-        let bytes = Bytes::from_request(req, state).await.map_err(|rej| {
-            if rej.status() == StatusCode::PAYLOAD_TOO_LARGE {
-                ApiError::PayloadTooLarge { limit_bytes: state.limits.body_bytes }
-            } else {
-                ApiError::MalformedJson(rej.body_text())
-            }
-        })?;
-        let value: Value = serde_json::from_slice(&bytes).map_err(|e| ApiError::MalformedJson(format!("not valid JSON: {e}")))?;
-        Ok(JsonBody(value))
+        json_body(req, state, state.limits.body_bytes).await.map(JsonBody)
     }
+}
+
+/// [`JsonBody`] for the EMG upload route, whose limit is `Limits::emg_upload_bytes`
+/// (the router raises that route's `DefaultBodyLimit` to match).
+pub struct UploadJsonBody(pub Value);
+
+impl FromRequest<AppState> for UploadJsonBody {
+    type Rejection = ApiError;
+
+    async fn from_request(req: Request, state: &AppState) -> Result<Self, ApiError> {
+        json_body(req, state, state.limits.emg_upload_bytes).await.map(UploadJsonBody)
+    }
+}
+
+/// `limit_bytes` is the limit the route enforces (through `DefaultBodyLimit`), for the 413 message.
+async fn json_body(req: Request, state: &AppState, limit_bytes: usize) -> Result<Value, ApiError> {
+    let json_type = req
+        .headers()
+        .get(header::CONTENT_TYPE)
+        .and_then(|v| v.to_str().ok())
+        .map(|v| v.split(';').next().unwrap_or("").trim().to_ascii_lowercase())
+        .is_some_and(|m| m == "application/json" || (m.starts_with("application/") && m.ends_with("+json")));
+    if !json_type {
+        return Err(ApiError::UnsupportedMediaType);
+    }
+    let bytes = Bytes::from_request(req, state).await.map_err(|rej| {
+        if rej.status() == StatusCode::PAYLOAD_TOO_LARGE {
+            ApiError::PayloadTooLarge { limit_bytes }
+        } else {
+            ApiError::MalformedJson(rej.body_text())
+        }
+    })?;
+    serde_json::from_slice(&bytes).map_err(|e| ApiError::MalformedJson(format!("not valid JSON: {e}")))
 }

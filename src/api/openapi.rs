@@ -3,7 +3,7 @@
 //! regenerate with `legforce openapi > openapi.yaml` (or `UPDATE_OPENAPI=1 cargo test --test openapi`).
 
 use super::dto::*;
-use super::handlers::{health, model, predictions, sessions, strength, subjects, tuning_runs};
+use super::handlers::{emg_sessions, health, model, predictions, sessions, strength, subjects, tuning_runs};
 use utoipa::openapi::path::Operation;
 use utoipa::openapi::response::ResponseBuilder;
 use utoipa::openapi::security::{HttpAuthScheme, HttpBuilder, SecurityScheme};
@@ -19,13 +19,13 @@ Units are SI with the unit in the field name (_N, _Nm, _cm, _kg, _deg); GET /v1/
 Every error is application/problem+json (RFC 9457) with type, title, status, detail, and for invalid input `field` and `errors` naming the field at fault.\n\n\
 Authentication: `Authorization: Bearer <token>`, scopes read < write < admin (each implies the ones before). \
 Open without a token: /healthz, /readyz, GET /v1/model. A missing or unknown token is 401, a token without the scope 403, decided before the body is read.\n\n\
-Limits: JSON bodies up to 2 MiB (413), a per-request time limit (503), at most 1000 requests per batch.",
+Limits: JSON bodies up to 2 MiB (413; POST /v1/subjects/{subject_id}/emg-sessions: 64 MiB), a per-request time limit (503), at most 1000 requests per batch.",
         version = "1.0.0"
     ),
     paths(
         health::healthz, health::readyz, health::metrics, model::get,
         subjects::create, subjects::list, subjects::get, subjects::update, subjects::delete,
-        sessions::create, sessions::list, sessions::get,
+        sessions::create, sessions::list, sessions::get, emg_sessions::create,
         strength::tune_subject, strength::list, strength::current, strength::version, strength::tune_inline,
         tuning_runs::create, tuning_runs::get,
         predictions::post, predictions::batch,

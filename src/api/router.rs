@@ -6,7 +6,7 @@
 //! write: subject, session and profile changes; admin: POST /v1/tuning-runs.
 
 use super::error::ApiError;
-use super::handlers::{health, model, predictions, sessions, strength, subjects, tuning_runs};
+use super::handlers::{emg_sessions, health, model, predictions, sessions, strength, subjects, tuning_runs};
 use super::state::AppState;
 use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
 use axum::http::header;
@@ -21,6 +21,7 @@ use tracing::Level;
 
 pub fn app(state: AppState) -> Router {
     let body_limit = state.limits.body_bytes;
+    let upload_limit = state.limits.emg_upload_bytes;
     Router::new()
         .route("/healthz", get(health::healthz))
         .route("/readyz", get(health::readyz))
@@ -30,6 +31,9 @@ pub fn app(state: AppState) -> Router {
         .route("/v1/subjects/{subject_id}", get(subjects::get).put(subjects::update).delete(subjects::delete))
         .route("/v1/subjects/{subject_id}/sessions", post(sessions::create).get(sessions::list))
         .route("/v1/subjects/{subject_id}/sessions/{session_id}", get(sessions::get))
+        // Raw recordings in base64: this route alone takes bodies up to `emg_upload_bytes`
+        // (the route's limit replaces the router-wide one below).
+        .route("/v1/subjects/{subject_id}/emg-sessions", post(emg_sessions::create).layer(DefaultBodyLimit::max(upload_limit)))
         .route("/v1/subjects/{subject_id}/strength-tuning", post(strength::tune_subject))
         .route("/v1/subjects/{subject_id}/strength-profiles", get(strength::list))
         .route("/v1/subjects/{subject_id}/strength-profiles/current", get(strength::current))

@@ -16,6 +16,8 @@ use tokio::sync::Semaphore;
 pub struct Limits {
     /// Largest JSON request body, bytes (2 MiB).
     pub body_bytes: usize,
+    /// Largest body of `POST /v1/subjects/{id}/emg-sessions` (raw recordings in base64), bytes (64 MiB).
+    pub emg_upload_bytes: usize,
     /// Time limit of one request, after which it answers 503 (the solve it started still finishes).
     pub request_timeout: Duration,
     /// Most requests in one `POST /v1/predictions:batch`.
@@ -28,6 +30,7 @@ impl Default for Limits {
     fn default() -> Self {
         Limits {
             body_bytes: 2 * 1024 * 1024,
+            emg_upload_bytes: 64 * 1024 * 1024,
             request_timeout: Duration::from_secs(60),
             batch_max: 1000,
             cpu_workers: std::thread::available_parallelism().map_or(2, |n| n.get()),

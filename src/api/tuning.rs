@@ -205,7 +205,7 @@ mod tests {
                     anthropometry: Anthropometry { mass_kg: 70.0, stature_cm: 175.0, hip_to_hip_cm: 16.7, femur_cm: 42.0, leg_cm: 41.0 },
                 })
                 .unwrap();
-            store.create_session(s.id, None, &json!({"mvc_forces_N": {"knee_extension": 500.0}, "trials": [], "emg_max": {}}), None).unwrap();
+            store.create_session(s.id, None, &json!({"mvc_forces_N": {"knee_extension": 500.0}, "trials": [], "emg_max": {}}), None, None).unwrap();
             ids.push(s.id);
         }
         (store, ids, dir)

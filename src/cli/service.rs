@@ -171,7 +171,7 @@ pub fn seed_subjects(store: &dyn Store) -> Result<String, String> {
         let sess: SessionInput = from_value(session).map_err(|e| format!("{id}: {:?}", e.problem()))?;
         sess.validate().map_err(|e| format!("{id}: {e}"))?;
         let row = store.create_subject(&new).map_err(|e| e.to_string())?;
-        store.create_session(row.id, None, &sess.body(), None).map_err(|e| e.to_string())?;
+        store.create_session(row.id, None, &sess.body(), None, None).map_err(|e| e.to_string())?;
     }
     Ok(format!("--seed-subjects: stored the study's {} subjects", STUDY_SUBJECTS.len()))
 }

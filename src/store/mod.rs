@@ -70,6 +70,9 @@ pub struct SessionRow {
     /// The validated session body: mvc_forces_N, trials, emg, emg_max.
     pub body: Value,
     pub created_at: String,
+    /// For a session uploaded as raw EMG: the processed session (trials, channel_max,
+    /// sources with each raw file's SHA-256, notes); `None` for sessions posted as values.
+    pub emg_processing: Option<Value>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -171,13 +174,15 @@ pub trait Store: Send + Sync {
     fn delete_subject(&self, id: i64) -> Result<(), StoreError>;
     fn count_subjects(&self) -> Result<i64, StoreError>;
 
-    /// Stores a session; with an idempotency key already seen for the same
-    /// request, returns the stored session and `true` (a replay) instead.
+    /// Stores a session (with the EMG processing it came from, if any); with an
+    /// idempotency key already seen for the same request, returns the stored session
+    /// and `true` (a replay) instead.
     fn create_session(
         &self,
         subject_id: i64,
         session_date: Option<&str>,
         body: &Value,
+        emg_processing: Option<&Value>,
         idempotency: Option<&Idempotency>,
     ) -> Result<(SessionRow, bool), StoreError>;
     fn list_sessions(&self, subject_id: i64, after: i64, limit: usize) -> Result<Vec<SessionRow>, StoreError>;

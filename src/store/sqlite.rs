@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 /// Schema migrations, in order; migration `i` brings `user_version` to `i + 1`.
-const MIGRATIONS: &[&str] = &[include_str!("../../migrations/0001_init.sql")];
+const MIGRATIONS: &[&str] = &[include_str!("../../migrations/0001_init.sql"), include_str!("../../migrations/0002_emg_processing.sql")];
 
 const NOW: &str = "strftime('%Y-%m-%dT%H:%M:%fZ','now')";
 const MAX_IDLE: usize = 8;
@@ -121,9 +121,13 @@ fn json_col(r: &rusqlite::Row, i: usize) -> rusqlite::Result<Value> {
 }
 
 fn session_row(r: &rusqlite::Row) -> rusqlite::Result<SessionRow> {
-    Ok(SessionRow { id: r.get(0)?, subject_id: r.get(1)?, session_date: r.get(2)?, body: json_col(r, 3)?, created_at: r.get(4)? })
+    let emg_processing = match r.get::<_, Option<String>>(5)? {
+        None => None,
+        Some(_) => Some(json_col(r, 5)?),
+    };
+    Ok(SessionRow { id: r.get(0)?, subject_id: r.get(1)?, session_date: r.get(2)?, body: json_col(r, 3)?, created_at: r.get(4)?, emg_processing })
 }
-const SESSION_COLS: &str = "id, subject_id, session_date, body, created_at";
+const SESSION_COLS: &str = "id, subject_id, session_date, body, created_at, emg_processing";
 
 fn profile_row(r: &rusqlite::Row) -> rusqlite::Result<ProfileRow> {
     let ids = json_col(r, 3)?;
@@ -230,6 +234,7 @@ impl Store for SqliteStore {
         subject_id: i64,
         session_date: Option<&str>,
         body: &Value,
+        emg_processing: Option<&Value>,
         idempotency: Option<&Idempotency>,
     ) -> Result<(SessionRow, bool), StoreError> {
         let mut c = self.conn()?;
@@ -257,10 +262,10 @@ impl Store for SqliteStore {
         }
         let row = tx.query_row(
             &format!(
-                "INSERT INTO sessions (subject_id, session_date, body, created_at) VALUES (?1, ?2, ?3, {NOW})
+                "INSERT INTO sessions (subject_id, session_date, body, emg_processing, created_at) VALUES (?1, ?2, ?3, ?4, {NOW})
                  RETURNING {SESSION_COLS}"
             ),
-            params![subject_id, session_date, serde_json::to_string(body)?],
+            params![subject_id, session_date, serde_json::to_string(body)?, emg_processing.map(serde_json::to_string).transpose()?],
             session_row,
         )?;
         if let Some(k) = idempotency {
@@ -486,7 +491,7 @@ mod tests {
     fn profiles_version_up_and_stale_insert_is_skipped() {
         let (s, _dir) = store();
         let sub = s.create_subject(&subject()).unwrap();
-        let (sess, _) = s.create_session(sub.id, None, &json!({}), None).unwrap();
+        let (sess, _) = s.create_session(sub.id, None, &json!({}), None, None).unwrap();
         assert_eq!(s.stale_subjects().unwrap(), vec![sub.id]);
         let p = NewProfile {
             session_ids: vec![sess.id],
@@ -507,12 +512,12 @@ mod tests {
         let (s, _dir) = store();
         let sub = s.create_subject(&subject()).unwrap();
         let k = Idempotency { scope: "x".into(), key: "k1".into(), request_hash: "h1".into() };
-        let (a, replay_a) = s.create_session(sub.id, None, &json!({"a":1}), Some(&k)).unwrap();
-        let (b, replay_b) = s.create_session(sub.id, None, &json!({"a":1}), Some(&k)).unwrap();
+        let (a, replay_a) = s.create_session(sub.id, None, &json!({"a":1}), None, Some(&k)).unwrap();
+        let (b, replay_b) = s.create_session(sub.id, None, &json!({"a":1}), None, Some(&k)).unwrap();
         assert!(!replay_a && replay_b);
         assert_eq!(a, b);
         let k2 = Idempotency { request_hash: "h2".into(), ..k };
-        assert!(matches!(s.create_session(sub.id, None, &json!({"a":2}), Some(&k2)), Err(StoreError::IdempotencyMismatch { .. })));
+        assert!(matches!(s.create_session(sub.id, None, &json!({"a":2}), None, Some(&k2)), Err(StoreError::IdempotencyMismatch { .. })));
         assert_eq!(s.list_sessions(sub.id, 0, 10).unwrap().len(), 1);
     }
 }

@@ -1,6 +1,7 @@
 //! Route handlers, one file per resource; each parses, calls one library or store
 //! function, and maps the result. Paths and scopes are in `router.rs`.
 
+pub mod emg_sessions;
 pub mod health;
 pub mod model;
 pub mod predictions;

@@ -31,23 +31,34 @@ pub async fn create(
     JsonBody(body): JsonBody,
 ) -> Result<Response, ApiError> {
     let subject_id = path_id(&id, "subject")?;
-    let key = match headers.get(IDEMPOTENCY_KEY) {
-        None => None,
-        Some(v) => {
-            let k = v.to_str().ok().filter(|k| (1..=255).contains(&k.len()) && k.bytes().all(|b| (0x21..0x7f).contains(&b)));
-            let k = k.ok_or_else(|| ApiError::invalid("Idempotency-Key", "must be 1..255 visible ASCII characters"))?;
-            Some(Idempotency {
-                scope: format!("POST /v1/subjects/{subject_id}/sessions"),
-                key: k.to_string(),
-                request_hash: hex(&Sha256::digest(body.to_string().as_bytes())),
-            })
-        }
-    };
+    let key = idempotency(&headers, format!("POST /v1/subjects/{subject_id}/sessions"), &body)?;
     let input: SessionInput = from_value(body)?;
+    store_session(&app, subject_id, input, None, key).await
+}
+
+/// The `Idempotency-Key` header, if any, with the hash of the request body (compared
+/// as parsed JSON); `scope` is the route the key belongs to.
+pub fn idempotency(headers: &HeaderMap, scope: String, body: &Value) -> Result<Option<Idempotency>, ApiError> {
+    let Some(v) = headers.get(IDEMPOTENCY_KEY) else { return Ok(None) };
+    let k = v.to_str().ok().filter(|k| (1..=255).contains(&k.len()) && k.bytes().all(|b| (0x21..0x7f).contains(&b)));
+    let k = k.ok_or_else(|| ApiError::invalid("Idempotency-Key", "must be 1..255 visible ASCII characters"))?;
+    Ok(Some(Idempotency { scope, key: k.to_string(), request_hash: hex(&Sha256::digest(body.to_string().as_bytes())) }))
+}
+
+/// Validates and stores a session (with the EMG processing it came from, if any) and
+/// answers 201 with its Location, or the replay of an earlier request with the same key.
+pub async fn store_session(
+    app: &AppState,
+    subject_id: i64,
+    input: SessionInput,
+    emg_processing: Option<Value>,
+    key: Option<Idempotency>,
+) -> Result<Response, ApiError> {
     input.validate()?;
     let date = input.session_date.clone();
     let stored = input.body();
-    let (row, replayed) = app.db(move |s| s.create_session(subject_id, date.as_deref(), &stored, key.as_ref())).await?;
+    let (row, replayed) =
+        app.db(move |s| s.create_session(subject_id, date.as_deref(), &stored, emg_processing.as_ref(), key.as_ref())).await?;
     let mut resp = (
         StatusCode::CREATED,
         [(header::LOCATION, format!("/v1/subjects/{subject_id}/sessions/{}", row.id))],
