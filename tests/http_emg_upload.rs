@@ -238,6 +238,14 @@ async fn bad_uploads_are_problems_naming_the_field_and_store_nothing() {
     b["files"]["extra.csv"] = json!("");
     refused(&app, id, Some(WRITE), &b, 422, Some("files.extra.csv")).await;
 
+    // A file that is not a recording.
+    let mut b = good.clone();
+    let first = b["manifest"]["recordings"][0]["file"].as_str().unwrap().to_string();
+    b["manifest"]["recordings"][0]["file"] = json!("notes.txt");
+    b["files"]["notes.txt"] = b["files"].as_object_mut().unwrap().remove(&first).unwrap();
+    let r = refused(&app, id, Some(WRITE), &b, 422, Some("files.notes.txt")).await;
+    assert!(r.body["detail"].as_str().unwrap().contains("expected .c3d or .csv"), "{}", r.text);
+
     // A flat EMG channel (GMED, label EMG11) in the knee_flexion file.
     let r = refused(&app, id, Some(WRITE), &upload(Some("GMED")).body, 422, Some("files.mvc_knee_flexion_1.csv")).await;
     let detail = r.body["detail"].as_str().unwrap();

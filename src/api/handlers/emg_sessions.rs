@@ -73,7 +73,8 @@ pub fn session_from_upload(upload: EmgUploadInput) -> Result<(SessionInput, Valu
             .map_err(|e| ApiError::invalid(format!("files.{name}"), format!("is not valid base64: {e}")))?;
         let rec = io::read_recording_bytes(name, &bytes).map_err(|e| {
             let reason = match e {
-                io::ReadError::C3d(msg) => format!("not a readable C3D file: {msg}"),
+                io::ReadError::C3d(msg) if name.to_ascii_lowercase().ends_with(".c3d") => format!("not a readable C3D file: {msg}"),
+                io::ReadError::C3d(msg) => msg,
                 io::ReadError::Csv { line, msg } => format!("CSV line {line}: {msg}"),
             };
             ApiError::invalid(format!("files.{name}"), reason)
