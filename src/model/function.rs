@@ -224,6 +224,8 @@ fn fmm_coefficients(x: &[f64], y: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
 mod tests {
     use super::*;
 
+    // gait2392's knee knots, as the .osim prints them (not pi/3).
+    #[allow(clippy::approx_constant)]
     fn knee_x() -> SimmSpline {
         SimmSpline::new(
             vec![-2.0944, -1.74533, -1.39626, -1.0472, -0.698132, -0.349066, -0.174533, 0.197344, 0.337395, 0.490178, 1.52146, 2.0944],
