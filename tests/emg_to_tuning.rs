@@ -4,54 +4,16 @@
 
 use legforce::model::Model;
 use serde_json::{json, Value};
-use std::fmt::Write as _;
 use std::path::Path;
 
-const CHANNELS: [&str; 12] = ["MG", "LG", "SOL", "TA", "RF", "VL", "VM", "AL", "BFLH", "BFSH", "GMED", "GMAX"];
+mod synthetic_mvc;
 
-/// The MVC test in which each channel is designed to peak.
-fn peak_test(ch: &str) -> &'static str {
-    match ch {
-        "RF" | "VL" | "VM" => "knee_extension",
-        "BFLH" | "BFSH" | "MG" | "LG" => "knee_flexion",
-        "AL" => "hip_adduction",
-        "GMED" => "hip_abduction",
-        "GMAX" => "hip_extension",
-        _ => "hip_flexion",
-    }
-}
+use synthetic_mvc::{mvc_csv, peak_test, Lcg, CHANNELS};
 
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
-/// 6 s at 1 kHz: a force trapezoid to `force` N and 12 EMG channels of band-limited noise following it.
+/// One recording file with the study's channel names as labels.
 fn recording(path: &Path, test: &str, force: f64, rng: &mut Lcg) {
-    let fs = 1000.0;
-    let n = 6000;
-    let envelope = |t: f64| ((t - 0.5) / 1.5).clamp(0.0, 1.0).min(((5.5 - t) / 1.5).clamp(0.0, 1.0));
-    let tones: Vec<Vec<(f64, f64)>> = CHANNELS.iter().map(|_| (0..12).map(|k| (60.0 + 18.0 * k as f64 + 5.0 * rng.next(), 2.0 * std::f64::consts::PI * rng.next())).collect()).collect();
-    let mut csv = String::from("time_s");
-    for ch in CHANNELS {
-        write!(csv, ",{ch}").unwrap();
-    }
-    csv.push_str(",Fx\n");
-    for i in 0..n {
-        let t = i as f64 / fs;
-        write!(csv, "{t:.4}").unwrap();
-        let e = envelope(t);
-        for (c, ch) in CHANNELS.iter().enumerate() {
-            let amp = if peak_test(ch) == test { 1e-3 } else { 0.3e-3 };
-            let x: f64 = tones[c].iter().map(|(f, p)| (2.0 * std::f64::consts::PI * f * t + p).sin()).sum::<f64>() / 12f64.sqrt();
-            write!(csv, ",{:.9e}", amp * (0.05 + e) * x).unwrap();
-        }
-        writeln!(csv, ",{:.6}", force * e + 2.0).unwrap();
-    }
-    std::fs::write(path, csv).unwrap();
+    let labels: [String; 12] = std::array::from_fn(|i| CHANNELS[i].to_string());
+    std::fs::write(path, mvc_csv(test, force, rng, &labels, None)).unwrap();
 }
 
 #[test]

@@ -5,68 +5,22 @@
 
 #[path = "http_common/mod.rs"]
 mod common;
+mod synthetic_mvc;
 
 use base64::Engine as _;
 use common::*;
+use synthetic_mvc::{mvc_csv, peak_test, Lcg, CHANNELS};
 use serde_json::{json, Value};
 use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 
-const CHANNELS: [&str; 12] = ["MG", "LG", "SOL", "TA", "RF", "VL", "VM", "AL", "BFLH", "BFSH", "GMED", "GMAX"];
 const MVC_TESTS: [&str; 6] = ["knee_extension", "knee_flexion", "hip_extension", "hip_flexion", "hip_abduction", "hip_adduction"];
 const TUNING_CHANNELS: [&str; 8] = ["RF", "VL", "VM", "AL", "BFLH", "BFSH", "GMED", "GMAX"];
 
-/// The MVC test in which each channel is designed to peak.
-fn peak_test(ch: &str) -> &'static str {
-    match ch {
-        "RF" | "VL" | "VM" => "knee_extension",
-        "BFLH" | "BFSH" | "MG" | "LG" => "knee_flexion",
-        "AL" => "hip_adduction",
-        "GMED" => "hip_abduction",
-        "GMAX" => "hip_extension",
-        _ => "hip_flexion",
-    }
-}
-
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
-/// 6 s at 1 kHz: a force trapezoid to `force` N (+2 N baseline) in `Fx` and 12 EMG
-/// channels (labels EMG1..EMG12) of band-limited noise following it; `flat` makes that
-/// channel a constant.
+/// 6 s at 1 kHz with labels EMG1..EMG12 (tests/synthetic_mvc).
 fn recording(test: &str, force: f64, rng: &mut Lcg, flat: Option<&str>) -> Vec<u8> {
-    let fs = 1000.0;
-    let n = 6000;
-    let envelope = |t: f64| ((t - 0.5) / 1.5).clamp(0.0, 1.0).min(((5.5 - t) / 1.5).clamp(0.0, 1.0));
-    let tones: Vec<Vec<(f64, f64)>> =
-        CHANNELS.iter().map(|_| (0..12).map(|k| (60.0 + 18.0 * k as f64 + 5.0 * rng.next(), 2.0 * std::f64::consts::PI * rng.next())).collect()).collect();
-    let mut csv = String::from("time_s");
-    for i in 1..=12 {
-        write!(csv, ",EMG{i}").unwrap();
-    }
-    csv.push_str(",Fx\n");
-    for i in 0..n {
-        let t = i as f64 / fs;
-        write!(csv, "{t:.4}").unwrap();
-        let e = envelope(t);
-        for (c, ch) in CHANNELS.iter().enumerate() {
-            if flat == Some(*ch) {
-                csv.push_str(",0.0");
-                continue;
-            }
-            let amp = if peak_test(ch) == test { 1e-3 } else { 0.3e-3 };
-            let x: f64 = tones[c].iter().map(|(f, p)| (2.0 * std::f64::consts::PI * f * t + p).sin()).sum::<f64>() / 12f64.sqrt();
-            write!(csv, ",{:.9e}", amp * (0.05 + e) * x).unwrap();
-        }
-        writeln!(csv, ",{:.6}", force * e + 2.0).unwrap();
-    }
-    csv.into_bytes()
+    let labels: [String; 12] = std::array::from_fn(|i| format!("EMG{}", i + 1));
+    mvc_csv(test, force, rng, &labels, flat).into_bytes()
 }
 
 struct Upload {
