@@ -11,6 +11,7 @@ pub mod input;
 pub mod model;
 pub mod recruit;
 pub mod store;
+pub mod study;
 pub mod subjects;
 pub mod tasks;
 pub mod tuning;

@@ -11,160 +11,16 @@
 
 use std::collections::BTreeMap;
 use std::fmt;
-use std::str::FromStr;
 
 use serde::de::{self, Deserializer, MapAccess, Visitor};
 use serde::ser::{SerializeMap, Serializer};
 use serde::{Deserialize, Serialize};
 
 /// The twelve muscles recorded in the study (Table 3-2), in the study's order.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Muscle {
-    MG,
-    LG,
-    SOL,
-    TA,
-    RF,
-    VL,
-    VM,
-    AL,
-    BFLH,
-    BFSH,
-    GMED,
-    GMAX,
-}
-
-impl Muscle {
-    /// All twelve, in the study's order (the order of every output map).
-    pub const ALL: [Muscle; 12] = [
-        Muscle::MG,
-        Muscle::LG,
-        Muscle::SOL,
-        Muscle::TA,
-        Muscle::RF,
-        Muscle::VL,
-        Muscle::VM,
-        Muscle::AL,
-        Muscle::BFLH,
-        Muscle::BFSH,
-        Muscle::GMED,
-        Muscle::GMAX,
-    ];
-
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Muscle::MG => "MG",
-            Muscle::LG => "LG",
-            Muscle::SOL => "SOL",
-            Muscle::TA => "TA",
-            Muscle::RF => "RF",
-            Muscle::VL => "VL",
-            Muscle::VM => "VM",
-            Muscle::AL => "AL",
-            Muscle::BFLH => "BFLH",
-            Muscle::BFSH => "BFSH",
-            Muscle::GMED => "GMED",
-            Muscle::GMAX => "GMAX",
-        }
-    }
-
-    /// Position in [`Muscle::ALL`].
-    pub fn index(self) -> usize {
-        self as usize
-    }
-}
-
-impl fmt::Display for Muscle {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-impl FromStr for Muscle {
-    type Err = ();
-    fn from_str(s: &str) -> Result<Self, ()> {
-        Muscle::ALL
-            .iter()
-            .copied()
-            .find(|m| m.as_str() == s)
-            .ok_or(())
-    }
-}
-
+pub use crate::study::Channel as Muscle;
 /// The study's tests: six MVC tests, then the twelve braking/bracing conditions.
 /// [`TestName::all`] gives the fixed output order.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct TestName(u8);
-
-const TEST_NAMES: [&str; 18] = [
-    "knee_extension",
-    "knee_flexion",
-    "hip_extension",
-    "hip_flexion",
-    "hip_abduction",
-    "hip_adduction",
-    "one_foot_braking_max_120",
-    "one_foot_braking_max_105",
-    "one_foot_braking_max_90",
-    "one_foot_braking_half_120",
-    "one_foot_braking_half_105",
-    "one_foot_braking_half_90",
-    "two_foot_bracing_max_120",
-    "two_foot_bracing_max_105",
-    "two_foot_bracing_max_90",
-    "two_foot_bracing_half_120",
-    "two_foot_bracing_half_105",
-    "two_foot_bracing_half_90",
-];
-
-impl TestName {
-    /// All eighteen tests in output order.
-    pub fn all() -> impl Iterator<Item = TestName> {
-        (0..TEST_NAMES.len() as u8).map(TestName)
-    }
-    pub fn as_str(self) -> &'static str {
-        TEST_NAMES[self.0 as usize]
-    }
-    /// Position in the fixed output order.
-    pub fn index(self) -> usize {
-        self.0 as usize
-    }
-    /// True for the six maximum-voluntary-contraction tests.
-    pub fn is_mvc(self) -> bool {
-        self.0 < 6
-    }
-}
-
-impl fmt::Display for TestName {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-impl FromStr for TestName {
-    type Err = ();
-    fn from_str(s: &str) -> Result<Self, ()> {
-        TEST_NAMES
-            .iter()
-            .position(|n| *n == s)
-            .map(|i| TestName(i as u8))
-            .ok_or(())
-    }
-}
-
-impl Serialize for TestName {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(self.as_str())
-    }
-}
-
-impl<'de> Deserialize<'de> for TestName {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let s = String::deserialize(d)?;
-        s.parse()
-            .map_err(|_| de::Error::custom(format!("unknown test name {s:?}")))
-    }
-}
+pub use crate::study::TestName;
 
 /// One value per muscle, serialized as a JSON object keyed by the muscle
 /// names in the study's order (MG, LG, ... GMAX).

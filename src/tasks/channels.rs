@@ -8,24 +8,26 @@
 //! the muscle, not one of the model's lines of action.
 
 use crate::model::{Model, Side};
+use crate::study::Channel;
 
-pub const CHANNELS: [&str; 12] = ["MG", "LG", "SOL", "TA", "RF", "VL", "VM", "AL", "BFLH", "BFSH", "GMED", "GMAX"];
+/// The channel names in the study's order ([`Channel::NAMES`]).
+pub const CHANNELS: [&str; 12] = Channel::NAMES;
 
-/// The model muscles (Table A1 names) behind a channel; None for an unknown channel.
+/// The model muscles (Table A1 names) behind a channel; None for an unknown channel
+/// (channel names are exact, as [`Channel`] parses them).
 pub fn channel_muscles(channel: &str) -> Option<&'static [&'static str]> {
-    Some(match channel {
-        "MG" | "LG" => &["Gastrocnemius"],
-        "SOL" => &["Soleus"],
-        "TA" => &["TibialisAnterior"],
-        "RF" => &["RectusFemoris"],
-        "VL" => &["VastusLateralis"],
-        "VM" => &["VastusMedialis"],
-        "AL" => &["AdductorLongus"],
-        "BFLH" => &["BicepsFemorisCaputLongum"],
-        "BFSH" => &["BicepsFemorisCaputBreve"],
-        "GMED" => &["GluteusMedius1", "GluteusMedius2", "GluteusMedius3"],
-        "GMAX" => &["GluteusMaximus1", "GluteusMaximus2", "GluteusMaximus3"],
-        _ => return None,
+    Some(match channel.parse::<Channel>().ok()? {
+        Channel::MG | Channel::LG => &["Gastrocnemius"],
+        Channel::SOL => &["Soleus"],
+        Channel::TA => &["TibialisAnterior"],
+        Channel::RF => &["RectusFemoris"],
+        Channel::VL => &["VastusLateralis"],
+        Channel::VM => &["VastusMedialis"],
+        Channel::AL => &["AdductorLongus"],
+        Channel::BFLH => &["BicepsFemorisCaputLongum"],
+        Channel::BFSH => &["BicepsFemorisCaputBreve"],
+        Channel::GMED => &["GluteusMedius1", "GluteusMedius2", "GluteusMedius3"],
+        Channel::GMAX => &["GluteusMaximus1", "GluteusMaximus2", "GluteusMaximus3"],
     })
 }
 

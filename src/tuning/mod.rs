@@ -52,7 +52,7 @@ use mvc::BeltPositions;
 use serde_json::{json, Map, Value};
 
 /// The eight channels of Appendix D, in its row order.
-pub const TUNING_CHANNELS: [&str; 8] = ["RF", "VL", "VM", "AL", "BFLH", "BFSH", "GMED", "GMAX"];
+pub const TUNING_CHANNELS: [&str; 8] = crate::study::Channel::APPENDIX_D_NAMES;
 
 /// Table 4-1's groups in Table 4-2's column order, with their EMG channels.
 pub const GROUP_CHANNELS: [(Group, &[&str]); 4] = [

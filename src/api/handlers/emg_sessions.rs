@@ -24,7 +24,7 @@ use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};
 
 /// The channels strength tuning compares (Appendix D); `emg_max` holds these.
-pub const TUNING_CHANNELS: [&str; 8] = ["RF", "VL", "VM", "AL", "BFLH", "BFSH", "GMED", "GMAX"];
+pub const TUNING_CHANNELS: [&str; 8] = crate::study::Channel::APPENDIX_D_NAMES;
 
 const MVC_TESTS: [&str; 6] = ["knee_extension", "knee_flexion", "hip_extension", "hip_flexion", "hip_abduction", "hip_adduction"];
 
