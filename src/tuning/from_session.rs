@@ -9,7 +9,6 @@
 use crate::input::{self, FieldError};
 use serde_json::{json, Map, Value};
 
-const MVC_TESTS: [&str; 6] = ["knee_flexion", "knee_extension", "hip_flexion", "hip_extension", "hip_abduction", "hip_adduction"];
 
 /// `subject`: a subjects/ file shape (anthropometry, segments, optional
 /// conditions); `session`: the processed session JSON. Returns tune_value's input.
@@ -22,7 +21,7 @@ pub fn tuning_input(subject: &Value, session: &Value) -> Result<Value, FieldErro
         let field = format!("session.trials[{i}]");
         let test = input::string(input::required(input::object(t, &field)?, "test", &field)?, &format!("{field}.test"))?;
         let f = input::number(&t["force_N"], &format!("{field}.force_N"))?;
-        if MVC_TESTS.contains(&test) {
+        if crate::study::MvcTest::ALL.iter().any(|m| m.as_str() == test) {
             forces.insert(test.to_string(), json!(f));
         } else if let Some(c) = conditions.iter_mut().find(|c| c["test"] == test) {
             // The recorded activations of the braking trial replace the subject's.

@@ -26,7 +26,6 @@ use std::collections::{BTreeMap, BTreeSet};
 /// The channels strength tuning compares (Appendix D); `emg_max` holds these.
 pub const TUNING_CHANNELS: [&str; 8] = crate::study::Channel::APPENDIX_D_NAMES;
 
-const MVC_TESTS: [&str; 6] = ["knee_extension", "knee_flexion", "hip_extension", "hip_flexion", "hip_abduction", "hip_adduction"];
 
 /// Processes raw EMG recordings (C3D or CSV) into a session and stores it with its
 /// provenance. The manifest must record all six MVC tests (a session needs every
@@ -93,7 +92,7 @@ pub fn session_from_upload(upload: EmgUploadInput) -> Result<(SessionInput, Valu
 /// for the tuning channels from `channel_max`, the upload's trials, the manifest's date.
 fn session_input(manifest: &Manifest, p: &ProcessedSession, trials: Vec<crate::api::dto::TrialDto>) -> Result<SessionInput, ApiError> {
     let force = |test: &str| p.trials.iter().find(|t| t.test.as_str() == test).map(|t| t.force_n);
-    let missing: Vec<&str> = MVC_TESTS.into_iter().filter(|t| force(t).is_none()).collect();
+    let missing: Vec<&str> = crate::study::MvcTest::ALL.iter().map(|m| m.as_str()).filter(|t| force(t).is_none()).collect();
     if !missing.is_empty() {
         return Err(ApiError::invalid(
             "manifest.recordings",
