@@ -10,7 +10,6 @@ use axum::body::Bytes;
 use axum::extract::{FromRequest, FromRequestParts, Request};
 use axum::http::{header, request::Parts, StatusCode};
 use serde_json::Value;
-use sha2::{Digest, Sha256};
 
 /// SHA-256 of a token, lowercase hex: what the database stores.
 ///
@@ -18,11 +17,7 @@ use sha2::{Digest, Sha256};
 /// dictionary to try and brute force is out of reach, so a slow password hash would
 /// add cost without adding safety, and a fast hash lets the lookup use an index.
 pub fn token_hash(token: &str) -> String {
-    hex(&Sha256::digest(token.as_bytes()))
-}
-
-pub fn hex(bytes: &[u8]) -> String {
-    bytes.iter().map(|b| format!("{b:02x}")).collect()
+    crate::util::sha256_hex(token.as_bytes())
 }
 
 /// A request authorised for scope `S` (0 read, 1 write, 2 admin).

@@ -1,7 +1,7 @@
 //! `legforce serve`, `legforce retune`, `legforce token create`, `legforce openapi`.
 
 use crate::api::dto::{from_value, SessionInput, SubjectInput};
-use crate::api::extract::{hex, token_hash};
+use crate::api::extract::token_hash;
 use crate::api::{self, tuning, AppState, Limits};
 use crate::model::Model;
 use crate::store::sqlite::SqliteStore;
@@ -104,7 +104,7 @@ pub fn token_create(db: &Path, scope: &str, label: Option<&str>) -> Result<Strin
     let store = open_store(db)?;
     let mut bytes = [0u8; 32];
     getrandom::fill(&mut bytes).map_err(|e| format!("random: {e}"))?;
-    let token = format!("lf_{}", hex(&bytes));
+    let token = format!("lf_{}", crate::util::hex(&bytes));
     store.create_token(&token_hash(&token), scope, label).map_err(|e| e.to_string())?;
     Ok(token)
 }

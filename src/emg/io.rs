@@ -45,15 +45,7 @@ pub enum ReadError {
 /// Relative tolerance on the CSV time steps.
 pub const CSV_TIME_STEP_TOLERANCE: f64 = 0.01;
 
-/// Lower-case hex SHA-256.
-pub fn sha256_hex(bytes: &[u8]) -> String {
-    let d = Sha256::digest(bytes);
-    let mut s = String::with_capacity(64);
-    for b in d.iter() {
-        s.push_str(&format!("{b:02x}"));
-    }
-    s
-}
+pub use crate::util::sha256_hex;
 
 impl Recording {
     /// A recording built in memory. Its `sha256` is taken over the samples
@@ -73,8 +65,7 @@ impl Recording {
                 h.update(v.to_le_bytes());
             }
         }
-        let d = h.finalize();
-        let sha256 = d.iter().map(|b| format!("{b:02x}")).collect();
+        let sha256 = crate::util::hex(&h.finalize());
         Recording {
             file: file.to_string(),
             sha256,

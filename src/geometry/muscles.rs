@@ -131,7 +131,3 @@ pub fn moving_location(model: &Model, kind: &PointKind, q: &LegPosture) -> Vecto
     }
 }
 
-/// Lengths (m) of one leg's muscles at `q`, without derivatives: for checks by finite differences.
-pub fn lengths_only(model: &Model, ws: &mut Workspace, side: Side, q: &LegPosture) -> Vec<f64> {
-    muscle_geometry(model, ws, side, q).lengths.to_vec()
-}

@@ -156,7 +156,7 @@ pub fn parse(v: &Value, base: &Model) -> Result<(Request, Model), FieldError> {
         }
         sides.sort();
         let postures = parse_posture(posture_v, &model, &sides)?;
-        let supports = parse_supports(o, &sides)?;
+        let supports = parse_supports(o)?;
         let tilt = input::optional(o, "pelvis_tilt_deg").map(|t| input::number(t, "pelvis_tilt_deg")).transpose()?.unwrap_or(0.0);
         if tilt.abs() > 90.0 {
             return Err(FieldError::new("pelvis_tilt_deg", format!("{tilt} deg is outside -90 to 90 deg")));
@@ -200,7 +200,7 @@ fn parse_task_supports(o: &Map<String, Value>) -> Result<(Vec<usize>, bool), Fie
     match input::optional(o, "supports") {
         Some(Value::String(s)) if s == "cartesian" => Ok((Vec::new(), true)),
         Some(Value::String(s)) => Err(FieldError::new("supports", format!("\"{s}\" is not a support model (expected \"cartesian\" or a list of coordinates)"))),
-        _ => Ok((parse_supports(o, &[])?, false)),
+        _ => Ok((parse_supports(o)?, false)),
     }
 }
 
@@ -219,15 +219,8 @@ pub fn parse_subject(v: &Value, field: &str) -> Result<Subject, FieldError> {
         }
     }
     let segments = SegmentLengths { hip_to_hip_m: num("hip_to_hip_cm")? / 100.0, femur_m: num("femur_cm")? / 100.0, leg_m: num("leg_cm")? / 100.0 };
-    segments.validate("").map_err(|e| prefix_error(FieldError::from(e), field).with_cm_units())?;
+    segments.validate("segment_lengths.").map_err(|e| prefix_error(FieldError::from(e), field))?;
     Ok(Subject { mass_kg, stature_cm, segments })
-}
-
-impl FieldError {
-    fn with_cm_units(self) -> FieldError {
-        let field = self.field.replace("hip_to_hip_m", "hip_to_hip_cm").replace("femur_m", "femur_cm").replace("leg_m", "leg_cm");
-        FieldError { field, reason: self.reason }
-    }
 }
 
 pub fn parse_strength(v: &Value, model: &Model, field: &str) -> Result<Strength, FieldError> {
@@ -356,7 +349,7 @@ fn parse_pedal(v: &Value) -> Result<Pedal, FieldError> {
     Ok(p)
 }
 
-fn parse_supports(o: &Map<String, Value>, _sides: &[Side]) -> Result<Vec<usize>, FieldError> {
+fn parse_supports(o: &Map<String, Value>) -> Result<Vec<usize>, FieldError> {
     match input::optional(o, "supports") {
         None => Ok(TASK_SUPPORTS.to_vec()),
         Some(v) => {

@@ -1,7 +1,7 @@
 use super::{page, paginate, path_id};
 use crate::api::dto::{from_value, session_json, Session, SessionInput, SessionPage};
 use crate::api::error::ApiError;
-use crate::api::extract::{hex, JsonBody, ReadAccess, WriteAccess};
+use crate::api::extract::{JsonBody, ReadAccess, WriteAccess};
 use crate::api::state::AppState;
 use crate::store::Idempotency;
 use axum::extract::{Path, Query, State};
@@ -9,7 +9,6 @@ use axum::http::{header, HeaderMap, HeaderValue, StatusCode};
 use axum::response::{IntoResponse, Response};
 use axum::Json;
 use serde_json::{json, Value};
-use sha2::{Digest, Sha256};
 use std::collections::HashMap;
 
 pub const IDEMPOTENCY_KEY: &str = "idempotency-key";
@@ -42,7 +41,7 @@ pub fn idempotency(headers: &HeaderMap, scope: String, body: &Value) -> Result<O
     let Some(v) = headers.get(IDEMPOTENCY_KEY) else { return Ok(None) };
     let k = v.to_str().ok().filter(|k| (1..=255).contains(&k.len()) && k.bytes().all(|b| (0x21..0x7f).contains(&b)));
     let k = k.ok_or_else(|| ApiError::invalid("Idempotency-Key", "must be 1..255 visible ASCII characters"))?;
-    Ok(Some(Idempotency { scope, key: k.to_string(), request_hash: hex(&Sha256::digest(body.to_string().as_bytes())) }))
+    Ok(Some(Idempotency { scope, key: k.to_string(), request_hash: crate::util::sha256_hex(body.to_string().as_bytes()) }))
 }
 
 /// Validates and stores a session (with the EMG processing it came from, if any) and
