@@ -116,6 +116,67 @@ async fn a_tuning_run_tunes_exactly_the_subjects_with_newer_sessions() {
     assert_eq!(run3.body["progress"]["total"], 0);
 }
 
+/// The stand-in tune_value with the real engine's mass rule, so one subject can fail.
+fn mass_checking_engine() -> legforce::api::Engine {
+    fn tune(model: &legforce::model::Model, input: &Value) -> Result<Value, legforce::input::FieldError> {
+        let m = input["anthropometry"]["mass_kg"].as_f64().unwrap_or(f64::NAN);
+        if !(20.0..=300.0).contains(&m) {
+            return Err(legforce::input::FieldError::new("anthropometry.mass_kg", format!("{m} kg is outside 20 to 300 kg")));
+        }
+        (standin_engine().tune)(model, input)
+    }
+    legforce::api::Engine { tune, ..standin_engine() }
+}
+
+/// A background run records a failure as a hold: the next run lists the subject as
+/// "held" with the reason (and no new failure) until a PUT changes its data.
+#[tokio::test]
+async fn a_subject_that_failed_is_held_by_the_next_runs_until_it_is_edited() {
+    let app = test_app_with(mass_checking_engine());
+    let mut ids = vec![];
+    for _ in 0..2 {
+        let id = app.call("POST", "/v1/subjects", Some(WRITE), Some(&subject_body().to_string())).await.body["id"].as_i64().unwrap();
+        app.call("POST", &format!("/v1/subjects/{id}/sessions"), Some(WRITE), Some(&session_body("2026-01-31").to_string())).await;
+        ids.push(id);
+    }
+    // By SQL: the API refuses such a subject, an older version stored it.
+    let c = rusqlite::Connection::open(&app.db).unwrap();
+    c.execute("UPDATE subjects SET mass_kg = 10 WHERE id = ?1", [ids[0]]).unwrap();
+
+    let first = wait_run(&app, start(&app).await["id"].as_i64().unwrap()).await;
+    assert_eq!(first["status"], "failed", "{first}");
+    assert_eq!(first["subjects"][0]["status"], "failed");
+    let reason = first["subjects"][0]["error"].as_str().unwrap().to_string();
+    assert!(reason.contains("anthropometry.mass_kg: 10 kg is outside 20 to 300 kg"), "{reason}");
+    assert_eq!(first["subjects"][1]["status"], "succeeded");
+
+    for _ in 0..2 {
+        let started = start(&app).await;
+        assert_eq!(started["subjects"].as_array().unwrap().len(), 1, "{started}");
+        assert_eq!(started["subjects"][0]["subject_id"], ids[0]);
+        assert_eq!(started["subjects"][0]["status"], "held");
+        assert_eq!(started["subjects"][0]["error"], reason.as_str());
+        let done = wait_run(&app, started["id"].as_i64().unwrap()).await;
+        assert_eq!(done["status"], "succeeded", "{done}");
+        assert_eq!(done["subjects"][0]["status"], "held");
+    }
+    assert_eq!(app.call("GET", &format!("/v1/subjects/{}/strength-profiles/current", ids[0]), Some(READ), None).await.status, 404);
+
+    // A PUT (valid data again) voids the hold: the next run tunes the subject.
+    assert_eq!(app.call("PUT", &format!("/v1/subjects/{}", ids[0]), Some(WRITE), Some(&subject_body().to_string())).await.status, 200);
+    let started = start(&app).await;
+    assert_eq!(started["subjects"][0]["status"], "pending", "{started}");
+    let done = wait_run(&app, started["id"].as_i64().unwrap()).await;
+    assert_eq!(done["subjects"][0]["status"], "succeeded", "{done}");
+    assert_eq!(start(&app).await["subjects"], json!([]));
+}
+
+async fn start(app: &TestApp) -> Value {
+    let r = app.call("POST", "/v1/tuning-runs", Some(ADMIN), None).await;
+    assert_eq!(r.status, 202, "{}", r.text);
+    r.body
+}
+
 async fn wait_run(app: &TestApp, id: i64) -> Value {
     for _ in 0..250 {
         let b = app.call("GET", &format!("/v1/tuning-runs/{id}"), Some(READ), None).await.body;

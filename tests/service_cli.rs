@@ -159,7 +159,9 @@ fn retune_prints_progress_and_exits_nonzero_exactly_when_a_subject_failed() {
         let (ok2, out2) = run_retune(&db);
         assert!(ok2 && out2.contains("0 subjects to tune"), "{out2}");
     } else {
-        assert_eq!(stale, progress.iter().filter(|l| l.contains(": failed")).count());
+        // The failed subjects are held back, not stale.
+        assert_eq!(stale, 0);
+        assert_eq!(store.held_subjects().unwrap().len(), progress.iter().filter(|l| l.contains(": failed")).count());
     }
 }
 
@@ -188,7 +190,9 @@ fn retune_killed_midway_leaves_a_sound_database_and_a_resumable_run() {
     assert_eq!(store.get_run(run).unwrap().status, "interrupted");
     // What the killed run finished stays done; everything else is left for the next run.
     let succeeded = r.subjects.iter().filter(|s| s.status == "succeeded").count();
-    assert_eq!(store.stale_subjects().unwrap().len(), 12 + 5000 - succeeded);
+    // Without the engine every finished subject failed and is held back, not stale.
+    let failed = r.subjects.iter().filter(|s| s.status == "failed").count();
+    assert_eq!(store.stale_subjects().unwrap().len(), 12 + 5000 - succeeded - failed);
     let next = legforce::api::tuning::start_run(&store).unwrap();
     assert_eq!(next.subjects.len(), 12 + 5000 - succeeded);
 }

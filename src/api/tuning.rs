@@ -5,14 +5,20 @@
 //! (the most recently stored one, i.e. the largest session id; `session_date` is
 //! informational). The profile records that session's id as `session_ids` and
 //! `basis_session_id`. A profile is stale when the subject has a session with a
-//! larger id; a tuning run tunes exactly the stale subjects.
+//! larger id; a tuning run tunes exactly the stale subjects not held back (below).
 //!
 //! Each subject's profile is committed in its own transaction, and the run's store
 //! call refuses to add a profile that is no longer stale, so a run killed midway
 //! keeps what it finished and a re-run does the rest without duplicates.
+//!
+//! Holds: a subject that fails in a run is recorded with the reason and a stamp of
+//! the data it failed on (its `updated_at`, anthropometry and newest session id), and
+//! later runs list it as "held" instead of tuning it, until a PUT or a new session
+//! changes that data (or a profile is stored for it). Tuning is deterministic in its
+//! input, so retrying the same data could only fail the same way, every night.
 
 use crate::input::FieldError;
-use crate::store::{NewProfile, ProfileRow, RunRow, RunSubject, SessionRow, Store, StoreError, SubjectRow};
+use crate::store::{DataStamp, NewHold, NewProfile, ProfileRow, RunRow, RunSubject, SessionRow, Store, StoreError, SubjectRow};
 use serde_json::{json, Map, Value};
 
 /// The tuning function (tune_value with the model bound; tests substitute their own).
@@ -102,7 +108,22 @@ pub fn tune_subject(
     only_if_stale: bool,
 ) -> Result<Option<ProfileRow>, TuneError> {
     let subject = store.get_subject(subject_id)?;
-    let session = store.newest_session(subject_id)?.ok_or(TuneError::NoSession { subject_id })?;
+    let session = store.newest_session(subject_id)?;
+    tune_loaded(store, tuner, &subject, session.as_ref(), run_id, only_if_stale)
+}
+
+/// [`tune_subject`] on the rows already read, so that a failure can be held against
+/// exactly the data that were tuned.
+fn tune_loaded(
+    store: &dyn Store,
+    tuner: &Tuner,
+    subject: &SubjectRow,
+    session: Option<&SessionRow>,
+    run_id: Option<i64>,
+    only_if_stale: bool,
+) -> Result<Option<ProfileRow>, TuneError> {
+    let subject_id = subject.id;
+    let session = session.ok_or(TuneError::NoSession { subject_id })?;
     if only_if_stale {
         if let Some(cur) = store.current_profile(subject_id)? {
             if cur.basis_session_id >= session.id {
@@ -110,7 +131,7 @@ pub fn tune_subject(
             }
         }
     }
-    let output = tuner(&tune_input(&subject, &session)).map_err(|error| TuneError::Refused { session_id: session.id, error })?;
+    let output = tuner(&tune_input(subject, session)).map_err(|error| TuneError::Refused { session_id: session.id, error })?;
     let profile = NewProfile {
         session_ids: vec![session.id],
         basis_session_id: session.id,
@@ -121,14 +142,15 @@ pub fn tune_subject(
     Ok(store.insert_profile(subject_id, &profile, only_if_stale)?)
 }
 
-/// Creates a run over the stale subjects (none: an empty, succeeded run).
+/// Creates a run over the stale subjects, listing the held-back ones as "held".
 pub fn start_run(store: &dyn Store) -> Result<RunRow, StoreError> {
-    let subjects = store.stale_subjects()?;
-    store.create_run(&subjects)
+    store.create_run_for_stale()
 }
 
 /// Tunes the run's pending subjects one after another, committing each outcome as it
-/// comes; `progress(done, total, outcome)` after each. Returns the finished run.
+/// comes; `progress(done, total, outcome)` after each, counting only the subjects the
+/// run tunes (not the held ones). A subject that fails is held back from later runs
+/// (see the module doc). Returns the finished run.
 pub fn execute_run(
     store: &dyn Store,
     tuner: &Tuner,
@@ -148,7 +170,7 @@ pub fn execute_run_until(
     stop: &dyn Fn() -> bool,
 ) -> Result<RunRow, StoreError> {
     let run = store.get_run(run_id)?;
-    let total = run.subjects.len();
+    let total = run.subjects.iter().filter(|s| s.status != "held").count();
     let mut failed = false;
     let mut done = total - run.subjects.iter().filter(|s| s.status == "pending").count();
     for s in run.subjects.iter().filter(|s| s.status == "pending") {
@@ -156,25 +178,43 @@ pub fn execute_run_until(
             store.finish_run(run_id, "interrupted")?;
             return store.get_run(run_id);
         }
-        let outcome = match tune_subject(store, tuner, s.subject_id, Some(run_id), true) {
-            Ok(Some(p)) => RunSubject { subject_id: s.subject_id, status: "succeeded".into(), profile_id: Some(p.id), error: None },
-            Ok(None) => RunSubject { subject_id: s.subject_id, status: "skipped".into(), profile_id: None, error: None },
-            // Deleted since the run started: nothing to tune.
-            Err(TuneError::Store(StoreError::NotFound { .. })) => {
-                RunSubject { subject_id: s.subject_id, status: "skipped".into(), profile_id: None, error: Some("subject deleted".into()) }
-            }
-            Err(TuneError::Store(e)) => return Err(e),
-            Err(e) => {
-                failed = true;
-                RunSubject { subject_id: s.subject_id, status: "failed".into(), profile_id: None, error: Some(e.to_string()) }
-            }
-        };
+        let outcome = run_one(store, tuner, run_id, s.subject_id)?;
+        failed |= outcome.status == "failed";
         store.finish_run_subject(run_id, &outcome)?;
         done += 1;
         progress(done, total, &outcome);
     }
     store.finish_run(run_id, if failed { "failed" } else { "succeeded" })?;
     store.get_run(run_id)
+}
+
+/// One pending subject of a run. A failure is held against the rows this call read,
+/// not re-read afterwards, so that an edit made while it was tuning voids the hold.
+fn run_one(store: &dyn Store, tuner: &Tuner, run_id: i64, subject_id: i64) -> Result<RunSubject, StoreError> {
+    let outcome = |status: &str, profile_id, error| RunSubject { subject_id, status: status.into(), profile_id, error, held_since: None };
+    // Deleted since the run started: nothing to tune.
+    let deleted = || outcome("skipped", None, Some("subject deleted".into()));
+    let read = store.get_subject(subject_id).and_then(|subject| Ok((subject, store.newest_session(subject_id)?)));
+    let (subject, session) = match read {
+        Ok(rows) => rows,
+        Err(StoreError::NotFound { .. }) => return Ok(deleted()),
+        Err(e) => return Err(e),
+    };
+    let e = match tune_loaded(store, tuner, &subject, session.as_ref(), Some(run_id), true) {
+        Ok(Some(p)) => return Ok(outcome("succeeded", Some(p.id), None)),
+        Ok(None) => return Ok(outcome("skipped", None, None)),
+        Err(TuneError::Store(StoreError::NotFound { .. })) => return Ok(deleted()),
+        // Not the data's fault: no hold; the run stops and ends interrupted.
+        Err(TuneError::Store(e)) => return Err(e),
+        Err(e) => e,
+    };
+    let reason = e.to_string();
+    let stamp = DataStamp { subject_updated_at: subject.updated_at, anthropometry: subject.anthropometry, session_id: session.map(|x| x.id) };
+    match store.hold_subject(&NewHold { subject_id, reason: reason.clone(), run_id: Some(run_id), stamp }) {
+        Ok(_) => Ok(outcome("failed", None, Some(reason))),
+        Err(StoreError::NotFound { .. }) => Ok(deleted()),
+        Err(e) => Err(e),
+    }
 }
 
 #[cfg(test)]
@@ -214,20 +254,21 @@ mod tests {
     #[test]
     fn a_run_that_stops_midway_is_completed_by_the_next_without_duplicates() {
         let (store, ids, _dir) = setup(6);
-        // First run: the tuner "crashes" (fails hard) from the fourth subject on;
-        // the run errors out of the loop the way a killed process would stop it.
+        // First run: the process dies at the fourth subject (a panic here, SIGKILL in
+        // tests/service_cli.rs); nothing is recorded for the subjects it did not finish.
         let calls = AtomicUsize::new(0);
         let crashing = |v: &Value| {
             if calls.fetch_add(1, Ordering::SeqCst) >= 3 {
-                Err(FieldError::new("(crash)", "simulated"))
-            } else {
-                fake_tuner(v)
+                panic!("simulated crash");
             }
+            fake_tuner(v)
         };
         let run = start_run(&store).unwrap();
-        let first = execute_run(&store, &crashing, run.id, &mut |_, _, _| {}).unwrap();
-        assert_eq!(first.status, "failed");
+        let died = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| execute_run(&store, &crashing, run.id, &mut |_, _, _| {})));
+        assert!(died.is_err());
+        let first = store.get_run(run.id).unwrap();
         assert_eq!(first.subjects.iter().filter(|s| s.status == "succeeded").count(), 3);
+        assert!(store.held_subjects().unwrap().is_empty(), "a crash is not the data's fault");
         // Re-run: only the three without a profile are stale and tuned.
         assert_eq!(store.stale_subjects().unwrap().len(), 3);
         let run2 = start_run(&store).unwrap();
@@ -238,6 +279,66 @@ mod tests {
             assert_eq!(store.list_profiles(id, 0, 10).unwrap().len(), 1, "subject {id}");
         }
         // A third run has nothing to do.
+        assert!(start_run(&store).unwrap().subjects.is_empty());
+    }
+
+    /// The tuning rule the real engine applies to mass, enough to fail one subject.
+    fn mass_checking_tuner(input: &Value) -> Result<Value, FieldError> {
+        let m = input["anthropometry"]["mass_kg"].as_f64().unwrap();
+        if !(20.0..=300.0).contains(&m) {
+            return Err(FieldError::new("anthropometry.mass_kg", format!("{m} kg is outside 20 to 300 kg")));
+        }
+        fake_tuner(input)
+    }
+
+    fn statuses(r: &RunRow) -> Vec<(i64, &str)> {
+        r.subjects.iter().map(|s| (s.subject_id, s.status.as_str())).collect()
+    }
+
+    #[test]
+    fn a_subject_that_fails_is_held_back_by_later_runs_until_its_data_change() {
+        let (store, ids, _dir) = setup(3);
+        let bad = ids[1];
+        let mut a = store.get_subject(bad).unwrap();
+        a.anthropometry.mass_kg = 10.0;
+        store.update_subject(bad, &NewSubject { name: None, label: None, anthropometry: a.anthropometry.clone() }).unwrap();
+        let run = |store: &SqliteStore| {
+            let r = start_run(store).unwrap();
+            let mut totals = vec![];
+            let done = execute_run(store, &mass_checking_tuner, r.id, &mut |_, total, _| totals.push(total)).unwrap();
+            (r, done, totals)
+        };
+
+        let (_, first, _) = run(&store);
+        assert_eq!(first.status, "failed");
+        assert_eq!(statuses(&first), vec![(ids[0], "succeeded"), (bad, "failed"), (ids[2], "succeeded")]);
+        let reason = first.subjects[1].error.clone().unwrap();
+        assert!(reason.contains("anthropometry.mass_kg: 10 kg is outside 20 to 300 kg"), "{reason}");
+        let holds = store.held_subjects().unwrap();
+        assert_eq!(holds.len(), 1);
+        assert_eq!((holds[0].subject_id, holds[0].reason.as_str(), holds[0].run_id), (bad, reason.as_str(), Some(first.id)));
+
+        // Unchanged data: listed as held with the reason and time, not tuned, not a failure.
+        let (started, second, totals) = run(&store);
+        assert_eq!(statuses(&started), vec![(bad, "held")]);
+        assert_eq!(second.status, "succeeded");
+        let held = &second.subjects[0];
+        assert_eq!((held.error.as_deref(), held.held_since.as_deref()), (Some(reason.as_str()), Some(holds[0].failed_at.as_str())));
+        assert!(totals.is_empty(), "a held subject is not tuned");
+
+        // A new session: tried again (and fails again, a new failure on new data).
+        store.create_session(bad, None, &json!({"mvc_forces_N": {"knee_extension": 600.0}, "trials": [], "emg_max": {}}), None, None).unwrap();
+        let (started, third, _) = run(&store);
+        assert_eq!(statuses(&started), vec![(bad, "pending")]);
+        assert_eq!(statuses(&third), vec![(bad, "failed")]);
+        assert_eq!(third.status, "failed");
+
+        // An edit that fixes the mass: tuned, and the hold is gone for good.
+        a.anthropometry.mass_kg = 70.0;
+        store.update_subject(bad, &NewSubject { name: None, label: None, anthropometry: a.anthropometry }).unwrap();
+        let (_, fourth, _) = run(&store);
+        assert_eq!(statuses(&fourth), vec![(bad, "succeeded")]);
+        assert!(store.held_subjects().unwrap().is_empty());
         assert!(start_run(&store).unwrap().subjects.is_empty());
     }
 

@@ -136,10 +136,43 @@ impl Scope {
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunSubject {
     pub subject_id: i64,
-    /// "pending", "succeeded", "failed" or "skipped" (already up to date).
+    /// "pending", "succeeded", "failed", "skipped" (already up to date) or "held"
+    /// (held back by an earlier failure on the same data; `error` is its reason).
     pub status: String,
     pub profile_id: Option<i64>,
     pub error: Option<String>,
+    /// For "held": when the failure that holds the subject back happened.
+    pub held_since: Option<String>,
+}
+
+/// The data a subject's tuning read; a failure is held against exactly these.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DataStamp {
+    pub subject_updated_at: String,
+    /// Tuning reads it; kept beside `subject_updated_at` so that an edit is seen even
+    /// when it leaves the millisecond timestamp unchanged.
+    pub anthropometry: Anthropometry,
+    /// The newest session's id (`None`: the subject had no session).
+    pub session_id: Option<i64>,
+}
+
+/// A tuning failure to record: the subject stays out of tuning runs while its data
+/// still match `stamp`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NewHold {
+    pub subject_id: i64,
+    pub reason: String,
+    pub run_id: Option<i64>,
+    pub stamp: DataStamp,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct TuningHold {
+    pub subject_id: i64,
+    pub reason: String,
+    pub failed_at: String,
+    pub run_id: Option<i64>,
+    pub stamp: DataStamp,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -197,14 +230,25 @@ pub trait Store: Send + Sync {
     fn list_profiles(&self, subject_id: i64, after: i64, limit: usize) -> Result<Vec<ProfileRow>, StoreError>;
     fn current_profile(&self, subject_id: i64) -> Result<Option<ProfileRow>, StoreError>;
     fn get_profile_version(&self, subject_id: i64, version: i64) -> Result<ProfileRow, StoreError>;
-    /// Subjects having a session newer than their current profile (or sessions and no profile).
+    /// Subjects having a session newer than their current profile (or sessions and no
+    /// profile), leaving out those held back (see [`Store::held_subjects`]).
     fn stale_subjects(&self) -> Result<Vec<i64>, StoreError>;
+
+    /// Records a tuning failure, replacing the subject's earlier one.
+    fn hold_subject(&self, hold: &NewHold) -> Result<TuningHold, StoreError>;
+    /// The holds in force: subjects whose `updated_at` and newest session are still
+    /// those of their recorded failure. A PUT or a new session voids a hold; a stored
+    /// profile deletes it.
+    fn held_subjects(&self) -> Result<Vec<TuningHold>, StoreError>;
 
     /// Stores the token's SHA-256 (hex), never the token.
     fn create_token(&self, sha256_hex: &str, scope: Scope, label: Option<&str>) -> Result<i64, StoreError>;
     fn token_scope(&self, sha256_hex: &str) -> Result<Option<Scope>, StoreError>;
 
     fn create_run(&self, subject_ids: &[i64]) -> Result<RunRow, StoreError>;
+    /// A run over the stale subjects ("pending") with the held-back ones recorded as
+    /// "held", chosen in the run's own transaction so that no subject is both.
+    fn create_run_for_stale(&self) -> Result<RunRow, StoreError>;
     fn finish_run_subject(&self, run_id: i64, subject: &RunSubject) -> Result<(), StoreError>;
     fn finish_run(&self, run_id: i64, status: &str) -> Result<(), StoreError>;
     fn get_run(&self, run_id: i64) -> Result<RunRow, StoreError>;

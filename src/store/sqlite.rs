@@ -11,7 +11,11 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 /// Schema migrations, in order; migration `i` brings `user_version` to `i + 1`.
-const MIGRATIONS: &[&str] = &[include_str!("../../migrations/0001_init.sql"), include_str!("../../migrations/0002_emg_processing.sql")];
+const MIGRATIONS: &[&str] = &[
+    include_str!("../../migrations/0001_init.sql"),
+    include_str!("../../migrations/0002_emg_processing.sql"),
+    include_str!("../../migrations/0003_tuning_holds.sql"),
+];
 
 const NOW: &str = "strftime('%Y-%m-%dT%H:%M:%fZ','now')";
 const MAX_IDLE: usize = 8;
@@ -144,6 +148,74 @@ fn profile_row(r: &rusqlite::Row) -> rusqlite::Result<ProfileRow> {
     })
 }
 const PROFILE_COLS: &str = "id, subject_id, version, session_ids, basis_session_id, group_factors, tuning, tuning_run_id, created_at";
+
+/// A hold `h` is in force while the subject's data are those it failed on. Compared
+/// here rather than by triggers on PUT and session insert, so that every path that
+/// changes the data (including SQL written by hand) voids the hold.
+const HOLD_IN_FORCE: &str = "EXISTS (SELECT 1 FROM subjects WHERE id = h.subject_id AND updated_at = h.subject_updated_at
+       AND mass_kg = h.mass_kg AND stature_cm = h.stature_cm AND hip_to_hip_cm = h.hip_to_hip_cm
+       AND femur_cm = h.femur_cm AND leg_cm = h.leg_cm)
+     AND h.session_id IS (SELECT max(id) FROM sessions WHERE subject_id = h.subject_id)";
+const HOLD_COLS: &str =
+    "subject_id, reason, failed_at, run_id, subject_updated_at, mass_kg, stature_cm, hip_to_hip_cm, femur_cm, leg_cm, session_id";
+
+fn hold_row(r: &rusqlite::Row) -> rusqlite::Result<TuningHold> {
+    Ok(TuningHold {
+        subject_id: r.get(0)?,
+        reason: r.get(1)?,
+        failed_at: r.get(2)?,
+        run_id: r.get(3)?,
+        stamp: DataStamp {
+            subject_updated_at: r.get(4)?,
+            anthropometry: Anthropometry {
+                mass_kg: r.get(5)?,
+                stature_cm: r.get(6)?,
+                hip_to_hip_cm: r.get(7)?,
+                femur_cm: r.get(8)?,
+                leg_cm: r.get(9)?,
+            },
+            session_id: r.get(10)?,
+        },
+    })
+}
+
+fn holds_in(c: &Connection) -> Result<Vec<TuningHold>, StoreError> {
+    let mut st = c.prepare_cached(&format!("SELECT {HOLD_COLS} FROM tuning_holds h WHERE {HOLD_IN_FORCE} ORDER BY h.subject_id"))?;
+    let rows = st.query_map([], hold_row)?.collect::<Result<Vec<_>, _>>()?;
+    Ok(rows)
+}
+
+fn stale_in(c: &Connection) -> Result<Vec<i64>, StoreError> {
+    let mut st = c.prepare_cached(&format!(
+        "SELECT s.subject_id FROM (SELECT subject_id, max(id) AS newest FROM sessions GROUP BY subject_id) s
+         LEFT JOIN (SELECT subject_id, max(basis_session_id) AS basis FROM strength_profiles GROUP BY subject_id) p
+           ON p.subject_id = s.subject_id
+         WHERE (p.basis IS NULL OR p.basis < s.newest)
+           AND NOT EXISTS (SELECT 1 FROM tuning_holds h WHERE h.subject_id = s.subject_id AND {HOLD_IN_FORCE})
+         ORDER BY s.subject_id"
+    ))?;
+    let ids = st.query_map([], |r| r.get(0))?.collect::<Result<Vec<i64>, _>>()?;
+    Ok(ids)
+}
+
+/// Inserts a running run with `pending` to tune and `held` recorded as held back.
+fn insert_run(tx: &Connection, pending: &[i64], held: &[TuningHold]) -> Result<i64, StoreError> {
+    let id: i64 = tx.query_row(
+        &format!("INSERT INTO tuning_runs (status, created_at) VALUES ('running', {NOW}) RETURNING id"),
+        [],
+        |r| r.get(0),
+    )?;
+    for s in pending {
+        tx.execute("INSERT INTO tuning_run_subjects (run_id, subject_id, status) VALUES (?1, ?2, 'pending')", params![id, s])?;
+    }
+    for h in held {
+        tx.execute(
+            "INSERT INTO tuning_run_subjects (run_id, subject_id, status, error, held_since) VALUES (?1, ?2, 'held', ?3, ?4)",
+            params![id, h.subject_id, h.reason, h.failed_at],
+        )?;
+    }
+    Ok(id)
+}
 
 fn subject_exists(c: &Connection, id: i64) -> Result<(), StoreError> {
     let found: Option<i64> = c.query_row("SELECT id FROM subjects WHERE id = ?1", [id], |r| r.get(0)).optional()?;
@@ -321,6 +393,8 @@ impl Store for SqliteStore {
             return Ok(None);
         }
         let version = current.map_or(1, |cur| cur.version + 1);
+        // A success ends any hold, whatever data it was stamped with.
+        tx.execute("DELETE FROM tuning_holds WHERE subject_id = ?1", [subject_id])?;
         let row = tx.query_row(
             &format!(
                 "INSERT INTO strength_profiles (subject_id, version, session_ids, basis_session_id, group_factors, tuning, tuning_run_id, created_at)
@@ -370,16 +444,45 @@ impl Store for SqliteStore {
     }
 
     fn stale_subjects(&self) -> Result<Vec<i64>, StoreError> {
-        let c = self.conn()?;
-        let mut st = c.prepare_cached(
-            "SELECT s.subject_id FROM (SELECT subject_id, max(id) AS newest FROM sessions GROUP BY subject_id) s
-             LEFT JOIN (SELECT subject_id, max(basis_session_id) AS basis FROM strength_profiles GROUP BY subject_id) p
-               ON p.subject_id = s.subject_id
-             WHERE p.basis IS NULL OR p.basis < s.newest
-             ORDER BY s.subject_id",
+        stale_in(&*self.conn()?)
+    }
+
+    fn hold_subject(&self, h: &NewHold) -> Result<TuningHold, StoreError> {
+        let mut c = self.conn()?;
+        let tx = c.transaction_with_behavior(TransactionBehavior::Immediate)?;
+        subject_exists(&tx, h.subject_id)?;
+        let a = &h.stamp.anthropometry;
+        let row = tx.query_row(
+            &format!(
+                "INSERT INTO tuning_holds (subject_id, reason, failed_at, run_id, subject_updated_at,
+                   mass_kg, stature_cm, hip_to_hip_cm, femur_cm, leg_cm, session_id)
+                 VALUES (?1, ?2, {NOW}, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)
+                 ON CONFLICT (subject_id) DO UPDATE SET reason = excluded.reason, failed_at = excluded.failed_at,
+                   run_id = excluded.run_id, subject_updated_at = excluded.subject_updated_at,
+                   mass_kg = excluded.mass_kg, stature_cm = excluded.stature_cm, hip_to_hip_cm = excluded.hip_to_hip_cm,
+                   femur_cm = excluded.femur_cm, leg_cm = excluded.leg_cm, session_id = excluded.session_id
+                 RETURNING {HOLD_COLS}"
+            ),
+            params![
+                h.subject_id,
+                h.reason,
+                h.run_id,
+                h.stamp.subject_updated_at,
+                a.mass_kg,
+                a.stature_cm,
+                a.hip_to_hip_cm,
+                a.femur_cm,
+                a.leg_cm,
+                h.stamp.session_id
+            ],
+            hold_row,
         )?;
-        let ids = st.query_map([], |r| r.get(0))?.collect::<Result<Vec<i64>, _>>()?;
-        Ok(ids)
+        tx.commit()?;
+        Ok(row)
+    }
+
+    fn held_subjects(&self) -> Result<Vec<TuningHold>, StoreError> {
+        holds_in(&*self.conn()?)
     }
 
     fn create_token(&self, sha256_hex: &str, scope: Scope, label: Option<&str>) -> Result<i64, StoreError> {
@@ -400,14 +503,18 @@ impl Store for SqliteStore {
     fn create_run(&self, subject_ids: &[i64]) -> Result<RunRow, StoreError> {
         let mut c = self.conn()?;
         let tx = c.transaction_with_behavior(TransactionBehavior::Immediate)?;
-        let id: i64 = tx.query_row(
-            &format!("INSERT INTO tuning_runs (status, created_at) VALUES ('running', {NOW}) RETURNING id"),
-            [],
-            |r| r.get(0),
-        )?;
-        for s in subject_ids {
-            tx.execute("INSERT INTO tuning_run_subjects (run_id, subject_id, status) VALUES (?1, ?2, 'pending')", params![id, s])?;
-        }
+        let id = insert_run(&tx, subject_ids, &[])?;
+        tx.commit()?;
+        drop(c);
+        self.get_run(id)
+    }
+
+    fn create_run_for_stale(&self) -> Result<RunRow, StoreError> {
+        let mut c = self.conn()?;
+        let tx = c.transaction_with_behavior(TransactionBehavior::Immediate)?;
+        let stale = stale_in(&tx)?;
+        let held = holds_in(&tx)?;
+        let id = insert_run(&tx, &stale, &held)?;
         tx.commit()?;
         drop(c);
         self.get_run(id)
@@ -437,10 +544,12 @@ impl Store for SqliteStore {
             .optional()?
             .ok_or(StoreError::NotFound { what: "tuning run", id: run_id })?;
         let mut st = c.prepare_cached(
-            "SELECT subject_id, status, profile_id, error FROM tuning_run_subjects WHERE run_id = ?1 ORDER BY subject_id",
+            "SELECT subject_id, status, profile_id, error, held_since FROM tuning_run_subjects WHERE run_id = ?1 ORDER BY subject_id",
         )?;
         let subjects = st
-            .query_map([run_id], |r| Ok(RunSubject { subject_id: r.get(0)?, status: r.get(1)?, profile_id: r.get(2)?, error: r.get(3)? }))?
+            .query_map([run_id], |r| {
+                Ok(RunSubject { subject_id: r.get(0)?, status: r.get(1)?, profile_id: r.get(2)?, error: r.get(3)?, held_since: r.get(4)? })
+            })?
             .collect::<Result<Vec<_>, _>>()?;
         Ok(RunRow { id: run_id, status, created_at, finished_at, subjects })
     }
@@ -505,6 +614,101 @@ mod tests {
         assert!(s.stale_subjects().unwrap().is_empty());
         assert_eq!(s.insert_profile(sub.id, &p, false).unwrap().unwrap().version, 2);
         assert_eq!(s.current_profile(sub.id).unwrap().unwrap().version, 2);
+    }
+
+    fn hold_on_current_data(s: &SqliteStore, subject_id: i64, reason: &str) -> TuningHold {
+        let sub = s.get_subject(subject_id).unwrap();
+        let session_id = s.newest_session(subject_id).unwrap().map(|x| x.id);
+        let stamp = DataStamp { subject_updated_at: sub.updated_at, anthropometry: sub.anthropometry, session_id };
+        s.hold_subject(&NewHold { subject_id, reason: reason.into(), run_id: None, stamp }).unwrap()
+    }
+
+    fn held_ids(s: &SqliteStore) -> Vec<i64> {
+        s.held_subjects().unwrap().iter().map(|h| h.subject_id).collect()
+    }
+
+    #[test]
+    fn a_hold_lasts_exactly_while_the_data_it_failed_on_are_unchanged() {
+        let (s, dir) = store();
+        let sub = s.create_subject(&subject()).unwrap();
+        let other = s.create_subject(&subject()).unwrap();
+        let (sess, _) = s.create_session(sub.id, None, &json!({}), None, None).unwrap();
+        s.create_session(other.id, None, &json!({}), None, None).unwrap();
+
+        let h = hold_on_current_data(&s, sub.id, "mass_kg: 10 kg is outside 20 to 300 kg");
+        assert_eq!(h.stamp.session_id, Some(sess.id));
+        assert_eq!(held_ids(&s), vec![sub.id]);
+        assert_eq!(s.stale_subjects().unwrap(), vec![other.id], "a held subject is not stale for runs");
+        let run = s.create_run_for_stale().unwrap();
+        let rows: Vec<_> = run.subjects.iter().map(|r| (r.subject_id, r.status.as_str(), r.error.as_deref(), r.held_since.as_deref())).collect();
+        assert_eq!(rows, vec![(sub.id, "held", Some(h.reason.as_str()), Some(h.failed_at.as_str())), (other.id, "pending", None, None)]);
+
+        // A new session voids it.
+        s.create_session(sub.id, None, &json!({}), None, None).unwrap();
+        assert!(held_ids(&s).is_empty());
+        assert_eq!(s.stale_subjects().unwrap(), vec![sub.id, other.id]);
+
+        // A PUT voids it, even one that leaves the values as they were (sleep: updated_at
+        // has millisecond resolution, and the PUT must come at a later millisecond).
+        hold_on_current_data(&s, sub.id, "again");
+        assert_eq!(held_ids(&s), vec![sub.id]);
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        s.update_subject(sub.id, &subject()).unwrap();
+        assert!(held_ids(&s).is_empty());
+
+        // An edit by SQL that does not touch updated_at voids it too.
+        hold_on_current_data(&s, sub.id, "again");
+        let raw = Connection::open(dir.join("t.db")).unwrap();
+        raw.execute("UPDATE subjects SET mass_kg = 71 WHERE id = ?1", [sub.id]).unwrap();
+        assert!(held_ids(&s).is_empty());
+
+        // A stored profile deletes it, whatever it was stamped with; so does deleting the subject.
+        hold_on_current_data(&s, sub.id, "again");
+        let newest = s.newest_session(sub.id).unwrap().unwrap().id;
+        let p = NewProfile { session_ids: vec![newest], basis_session_id: newest, group_factors: json!({}), tuning: json!({}), tuning_run_id: None };
+        s.insert_profile(sub.id, &p, false).unwrap();
+        let holds_rows = |raw: &Connection| raw.query_row("SELECT count(*) FROM tuning_holds", [], |r| r.get::<_, i64>(0)).unwrap();
+        assert_eq!(holds_rows(&raw), 0);
+        hold_on_current_data(&s, other.id, "x");
+        s.delete_subject(other.id).unwrap();
+        assert_eq!(holds_rows(&raw), 0);
+        assert!(matches!(hold_with_any_stamp(&s, other.id), Err(StoreError::NotFound { .. })));
+    }
+
+    fn hold_with_any_stamp(s: &SqliteStore, subject_id: i64) -> Result<TuningHold, StoreError> {
+        let stamp = DataStamp { subject_updated_at: String::new(), anthropometry: subject().anthropometry, session_id: None };
+        s.hold_subject(&NewHold { subject_id, reason: "x".into(), run_id: None, stamp })
+    }
+
+    #[test]
+    fn a_version_2_database_gains_holds_and_keeps_its_runs() {
+        let dir = std::env::temp_dir().join(format!("legforce-store-v2-{}-{}", std::process::id(), rand_suffix()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("t.db");
+        {
+            // Written by the program before holds: schema 2, a 10 kg subject and its failed run.
+            let c = Connection::open(&path).unwrap();
+            c.execute_batch(MIGRATIONS[0]).unwrap();
+            c.execute_batch(MIGRATIONS[1]).unwrap();
+            c.execute_batch(
+                "PRAGMA user_version = 2;
+                 INSERT INTO subjects (id, mass_kg, stature_cm, hip_to_hip_cm, femur_cm, leg_cm, created_at, updated_at)
+                   VALUES (1, 10, 175, 16.7, 42, 41, '2026-01-01T00:00:00.000Z', '2026-01-01T00:00:00.000Z');
+                 INSERT INTO sessions (subject_id, body, created_at) VALUES (1, '{}', '2026-01-01T00:00:00.000Z');
+                 INSERT INTO tuning_runs (id, status, created_at, finished_at) VALUES (1, 'failed', '2026-01-02T00:00:00.000Z', '2026-01-02T00:00:01.000Z');
+                 INSERT INTO tuning_run_subjects (run_id, subject_id, status, error) VALUES (1, 1, 'failed', 'mass_kg: 10 kg is outside 20 to 300 kg');",
+            )
+            .unwrap();
+        }
+        let s = SqliteStore::open(&path).unwrap();
+        let r = s.get_run(1).unwrap();
+        assert_eq!((r.subjects[0].status.as_str(), r.subjects[0].held_since.as_deref()), ("failed", None));
+        // No hold is made up for the old failure (its data stamp was never recorded):
+        // the next run tries the subject once and records the hold itself.
+        assert!(s.held_subjects().unwrap().is_empty());
+        assert_eq!(s.stale_subjects().unwrap(), vec![1]);
+        hold_on_current_data(&s, 1, "mass_kg: 10 kg is outside 20 to 300 kg");
+        assert!(s.stale_subjects().unwrap().is_empty());
     }
 
     #[test]
