@@ -1,5 +1,5 @@
 //! The real binary: `token create`, `serve` (logs, graceful shutdown), `retune`
-//! (exit status, progress, SIGKILL midway and a re-run).
+//! (exit status, progress, SIGKILL midway and a re-run, held-back subjects).
 
 #[path = "http_common/mod.rs"]
 mod common;
@@ -163,6 +163,74 @@ fn retune_prints_progress_and_exits_nonzero_exactly_when_a_subject_failed() {
         assert_eq!(stale, 0);
         assert_eq!(store.held_subjects().unwrap().len(), progress.iter().filter(|l| l.contains(": failed")).count());
     }
+}
+
+fn run_retune_full(db: &Path) -> (Option<i32>, String, String) {
+    let out = bin().args(["retune", "--db"]).arg(db).output().unwrap();
+    (out.status.code(), String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
+}
+
+/// A 10 kg subject (which the API refuses today, but an older version stored) written
+/// by SQL: reported once as a new failure, then held back night after night without
+/// failing the job, and tried again when a new session or an edit changes its data.
+#[test]
+fn retune_reports_a_bad_subject_once_then_holds_it_back_until_its_data_change() {
+    let dir = temp_dir("retune-hold");
+    let db = seeded_db(&dir, 0);
+    let c = rusqlite::Connection::open(&db).unwrap();
+    c.execute_batch(
+        "INSERT INTO subjects (name, label, mass_kg, stature_cm, hip_to_hip_cm, femur_cm, leg_cm, created_at, updated_at)
+           SELECT 'ten-kg', label, 10, stature_cm, hip_to_hip_cm, femur_cm, leg_cm, created_at, updated_at FROM subjects WHERE id = 1;
+         INSERT INTO sessions (subject_id, session_date, body, created_at)
+           SELECT last_insert_rowid(), session_date, body, created_at FROM sessions WHERE subject_id = 1;",
+    )
+    .unwrap();
+    let bad: i64 = c.query_row("SELECT id FROM subjects WHERE name = 'ten-kg'", [], |r| r.get(0)).unwrap();
+    let store = SqliteStore::open(&db).unwrap();
+
+    // First night: a new failure; exit 1 naming the subject; the others are tuned.
+    let (code, out, err) = run_retune_full(&db);
+    assert_eq!(code, Some(1), "{out}{err}");
+    assert!(out.contains("13 subjects to tune, 0 held back"), "{out}");
+    assert!(out.contains(&format!("subject {bad}: failed: ")) && out.contains("mass_kg"), "the reason names the field: {out}");
+    let err_lines: Vec<&str> = err.lines().collect();
+    assert_eq!(err_lines.len(), 1, "{err}");
+    assert!(err_lines[0].contains(&format!("(subject {bad})")), "{err}");
+    for s in store.list_subjects(0, 100).unwrap() {
+        assert_eq!(store.current_profile(s.id).unwrap().is_some(), s.id != bad, "subject {}", s.id);
+    }
+
+    // The next nights: exit 0, the subject listed as held back with the time and reason.
+    let hold = store.held_subjects().unwrap();
+    assert_eq!(hold.len(), 1);
+    let expected = format!("subject {bad}: held back since {}: {}; re-tuned when its data change", hold[0].failed_at, hold[0].reason);
+    for _ in 0..2 {
+        let (code, out, err) = run_retune_full(&db);
+        assert_eq!(code, Some(0), "{out}{err}");
+        assert!(out.lines().any(|l| l == expected), "{expected:?} not in\n{out}");
+        assert!(out.contains("0 subjects to tune, 1 held back"), "{out}");
+        assert!(!out.lines().any(|l| l.starts_with('[')), "a held subject is not tuned: {out}");
+    }
+
+    // A new session: tried again; still 10 kg, so a new failure on new data.
+    c.execute(
+        "INSERT INTO sessions (subject_id, session_date, body, created_at) SELECT ?1, session_date, body, created_at FROM sessions WHERE subject_id = 1",
+        [bad],
+    )
+    .unwrap();
+    let (code, out, _) = run_retune_full(&db);
+    assert_eq!(code, Some(1), "{out}");
+    assert!(out.contains("1 subjects to tune, 0 held back") && out.contains(&format!("[1/1] subject {bad}: failed: ")), "{out}");
+    assert_eq!(run_retune_full(&db).0, Some(0));
+
+    // An edit of the row that fixes the mass: tuned, and no longer held.
+    c.execute("UPDATE subjects SET mass_kg = 70 WHERE id = ?1", [bad]).unwrap();
+    let (code, out, err) = run_retune_full(&db);
+    assert_eq!(code, Some(0), "{out}{err}");
+    assert!(out.contains(&format!("[1/1] subject {bad}: succeeded (profile ")), "{out}");
+    assert!(store.held_subjects().unwrap().is_empty());
+    let (code, out, _) = run_retune_full(&db);
+    assert!(code == Some(0) && out.contains("0 subjects to tune, 0 held back"), "{out}");
 }
 
 /// kill -9 mid-run (the SQLite file must stay sound and the run resumable), then a

@@ -5,7 +5,7 @@ use crate::api::extract::token_hash;
 use crate::api::{self, tuning, AppState, Limits};
 use crate::model::Model;
 use crate::store::sqlite::SqliteStore;
-use crate::store::{Scope, Store};
+use crate::store::{RunSubject, Scope, Store};
 use serde_json::{json, Map, Value};
 use std::io::Write;
 use std::net::SocketAddr;
@@ -70,13 +70,21 @@ pub fn serve(opts: ServeOptions) -> Result<String, String> {
     Ok(String::new())
 }
 
-/// Tunes every stale subject, one committed profile at a time, printing progress.
-/// Fails (non-zero exit) when any subject failed.
+/// Tunes every stale subject, one committed profile at a time, printing progress and
+/// one line per subject held back by an earlier failure on unchanged data. Fails
+/// (non-zero exit) only when a subject failed in this run: a held subject was reported
+/// by the run that failed it, and failing every night for it would bury new failures.
 pub fn retune(db: &Path) -> Result<String, String> {
     let store = open_store(db)?;
     let model = Model::embedded();
     let run = tuning::start_run(&store).map_err(|e| e.to_string())?;
-    println!("tuning run {}: {} subjects to tune", run.id, run.subjects.len());
+    let held: Vec<&RunSubject> = run.subjects.iter().filter(|s| s.status == "held").collect();
+    println!("tuning run {}: {} subjects to tune, {} held back", run.id, run.subjects.len() - held.len(), held.len());
+    for s in &held {
+        let since = s.held_since.as_deref().unwrap_or("(time not recorded)");
+        let reason = s.error.as_deref().unwrap_or("(reason not recorded)");
+        println!("subject {}: held back since {since}: {reason}; re-tuned when its data change", s.subject_id);
+    }
     let _ = std::io::stdout().flush();
     let tuner = |v: &Value| crate::tuning::tune_value(&model, v);
     let done = tuning::execute_run(&store, &tuner, run.id, &mut |done, total, s| {
@@ -91,11 +99,17 @@ pub fn retune(db: &Path) -> Result<String, String> {
         let _ = store.finish_run(run.id, "interrupted");
         e.to_string()
     })?;
-    let failed = done.subjects.iter().filter(|s| s.status == "failed").count();
-    if failed > 0 {
-        return Err(format!("tuning run {}: {failed} of {} subjects failed", done.id, done.subjects.len()));
+    let failed: Vec<String> = done.subjects.iter().filter(|s| s.status == "failed").map(|s| format!("subject {}", s.subject_id)).collect();
+    let tried = done.subjects.len() - held.len();
+    if !failed.is_empty() {
+        return Err(format!(
+            "tuning run {}: {} of {tried} subjects failed in this run ({}); held back from later runs until their data change",
+            done.id,
+            failed.len(),
+            failed.join(", ")
+        ));
     }
-    Ok(format!("tuning run {}: {}", done.id, done.status))
+    Ok(format!("tuning run {}: {} ({tried} subjects tried, {} held back)", done.id, done.status, held.len()))
 }
 
 /// Creates a token; the only time it is shown. The database keeps its SHA-256.
