@@ -3,7 +3,7 @@
 //! `cargo run --release --example latency -- [ROUNDS]` prints p50/p90/p99 per task.
 
 use legforce::model::Model;
-use legforce::tasks::predict_value;
+use legforce::tasks::{predict, PredictionRequest};
 use legforce::validation::predictions::condition_request;
 use serde_json::Value;
 use std::time::Instant;
@@ -11,18 +11,21 @@ use std::time::Instant;
 fn main() {
     let rounds: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(5);
     let model = Model::embedded();
-    let mut requests: Vec<(bool, Value)> = Vec::new();
+    let mut requests: Vec<(bool, String)> = Vec::new();
     for i in 1..=12 {
         let s: Value = serde_json::from_str(&std::fs::read_to_string(format!("subjects/subject{i:02}.json")).expect("run from the repository root")).unwrap();
         for c in s["conditions"].as_array().unwrap() {
-            requests.push((c["task"] == "two_foot_bracing", condition_request(&s, c, &s["study"]["strength_factors"], "minmax")));
+            requests.push((c["task"] == "two_foot_bracing", condition_request(&s, c, &s["study"]["strength_factors"], "minmax").to_string()));
         }
     }
     let (mut one, mut two) = (Vec::new(), Vec::new());
     for _ in 0..rounds {
         for (both, r) in &requests {
             let t = Instant::now();
-            predict_value(&model, r).expect("the study's trials solve");
+            // As the CLI and the service do it: JSON text in, JSON text out.
+            let req: PredictionRequest = legforce::input::parse_json(r).expect("the study's trials parse");
+            let out = predict(&model, &req).expect("the study's trials solve");
+            std::hint::black_box(serde_json::to_string(&out).unwrap());
             let us = t.elapsed().as_secs_f64() * 1e6;
             if *both { two.push(us) } else { one.push(us) }
         }

@@ -2,8 +2,20 @@
 
 use clap::{Parser, Subcommand};
 use legforce::cli;
+use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+#[cfg(unix)]
+fn reset_sigpipe() {
+    // SAFETY: setting a signal's disposition to its default has no preconditions.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
+#[cfg(not(unix))]
+fn reset_sigpipe() {}
 
 #[derive(Parser)]
 #[command(name = "legforce", version, about = "Lower-extremity muscle forces in emergency braking and bracing")]
@@ -16,76 +28,86 @@ struct Args {
 enum Command {
     /// Convert an OpenSim model plus the study's muscle map into the project's model directory.
     ImportOsim {
+        /// The OpenSim model file (.osim, OpenSim 4 format), e.g. gait2392_thelen2003muscle.osim.
         #[arg(long)]
         osim: PathBuf,
+        /// The muscle map (musculoskeletal/map.json): Table A1 muscles, their OpenSim paths, strengths and groups.
         #[arg(long)]
         map: PathBuf,
+        /// Output directory for model.urdf, muscles.json and NOTICE (created if missing).
         #[arg(long)]
         out: PathBuf,
     },
-    /// Muscle lengths and moment arms (JSON in, JSON on stdout).
+    /// Muscle lengths and moment arms (JSON in, JSON on stdout; docs/requests.md).
     MomentArms {
-        /// Request file, or - for stdin.
+        /// Request file (JSON), or - for stdin.
         #[arg(long)]
         input: PathBuf,
-        /// Model directory (default: the embedded musculoskeletal/delp1990).
+        /// Model directory written by import-osim (default: the embedded musculoskeletal/delp1990).
         #[arg(long)]
         model: Option<PathBuf>,
     },
-    /// Muscle forces for a braking/bracing task or a generic load case (JSON in, JSON on stdout).
+    /// Muscle forces for a braking/bracing task or a generic load case (JSON in, JSON on stdout; docs/requests.md).
     Predict {
-        /// Request file, or - for stdin.
+        /// Request file (JSON), or - for stdin.
         #[arg(long)]
         input: PathBuf,
-        /// Model directory (default: the embedded musculoskeletal/delp1990).
+        /// Model directory written by import-osim (default: the embedded musculoskeletal/delp1990).
         #[arg(long)]
         model: Option<PathBuf>,
     },
     /// Forces, activations and masses for the finite-element stage (LS-DYNA curves or JSON).
     ExportFe {
-        /// A prediction request or a prediction response, or - for stdin.
+        /// A prediction request or a prediction response (JSON), or - for stdin.
         #[arg(long)]
         input: PathBuf,
-        #[arg(long, default_value = "lsdyna")]
-        format: String,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = cli::export_fe::Format::Lsdyna)]
+        format: cli::export_fe::Format,
+        /// Model directory written by import-osim (default: the embedded musculoskeletal/delp1990).
         #[arg(long)]
         model: Option<PathBuf>,
     },
     /// Regenerate the validation report (Table 4-4, the 144 trials, tuning) into DIR.
     Validate {
+        /// Output directory (REPORT.md, TUNING.md, SVG figures, CSV and JSON).
         #[arg(long, default_value = "docs/validation")]
         out: PathBuf,
-        /// The study's subject files.
+        /// Directory of the study's subject files (subjectNN.json, average.json, study_tables.json).
         #[arg(long, default_value = "subjects")]
         subjects: PathBuf,
+        /// Model directory written by import-osim (default: the embedded musculoskeletal/delp1990).
         #[arg(long)]
         model: Option<PathBuf>,
     },
     /// Strength factors for one subject from its MVC tests and EMG (subjects/ file in, JSON on stdout).
     Tune {
-        /// Subject file (subjects/subjectNN.json shape), or - for stdin.
+        /// Subject file (the subjects/subjectNN.json shape, docs/requests.md), or - for stdin.
         #[arg(long)]
         subject: PathBuf,
-        /// Model directory (default: the embedded musculoskeletal/delp1990).
+        /// Model directory written by import-osim (default: the embedded musculoskeletal/delp1990).
         #[arg(long)]
         model: Option<PathBuf>,
     },
     /// The HTTP service (API v1) on an embedded SQLite database.
     Serve {
+        /// Address and port to listen on.
         #[arg(long, default_value = "127.0.0.1:8080")]
         addr: std::net::SocketAddr,
-        /// Database file (default: $LEGFORCE_DB, then ./legforce.db).
+        /// SQLite database file, created and migrated if missing (default: $LEGFORCE_DB, then ./legforce.db).
         #[arg(long)]
         db: Option<PathBuf>,
         /// Load the study's 12 subjects into an empty database.
         #[arg(long)]
         seed_subjects: bool,
-        /// Per-request time limit, seconds.
+        /// Per-request time limit, seconds (past it the request answers 503).
         #[arg(long, default_value_t = 60)]
         request_timeout_secs: u64,
     },
-    /// Re-tune every subject with a session newer than its current strength profile.
+    /// Re-tune every subject with a session newer than its current strength profile (the nightly job).
+    /// A subject that failed is held back until its data change; exit 1 only for failures new in this run.
     Retune {
+        /// SQLite database file (default: $LEGFORCE_DB, then ./legforce.db).
         #[arg(long)]
         db: Option<PathBuf>,
     },
@@ -105,19 +127,44 @@ enum Command {
 enum EmgCommand {
     /// Process a session manifest (C3D/CSV recordings) and print the processed session as JSON.
     Process {
+        /// The session manifest (JSON, docs/emg.md): date, channel labels, recordings; file paths relative to it.
         #[arg(long)]
         manifest: PathBuf,
     },
+}
+
+/// Token scopes, as `--scope` takes them.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum ScopeArg {
+    /// Predictions, inline tuning, and reading subjects, sessions, profiles, runs and metrics.
+    Read,
+    /// Also creating, replacing and deleting subjects, storing sessions, tuning a subject.
+    Write,
+    /// Also starting background tuning runs.
+    Admin,
+}
+
+impl ScopeArg {
+    fn as_str(self) -> &'static str {
+        match self {
+            ScopeArg::Read => "read",
+            ScopeArg::Write => "write",
+            ScopeArg::Admin => "admin",
+        }
+    }
 }
 
 #[derive(Subcommand)]
 enum TokenCommand {
     /// Create a token and print it (only this once; the database keeps its hash).
     Create {
-        #[arg(long)]
-        scope: String,
+        /// What the token may do: read < write < admin (each includes the ones before).
+        #[arg(long, value_enum)]
+        scope: ScopeArg,
+        /// SQLite database file (default: $LEGFORCE_DB, then ./legforce.db).
         #[arg(long)]
         db: Option<PathBuf>,
+        /// A note kept with the token (who or what it is for).
         #[arg(long)]
         label: Option<String>,
     },
@@ -125,6 +172,12 @@ enum TokenCommand {
 
 fn main() -> ExitCode {
     let args = Args::parse();
+    if !matches!(args.command, Command::Serve { .. }) {
+        // A closed stdout (`legforce predict ... | head`) ends the command like any
+        // Unix tool, by SIGPIPE, rather than a panic in a progress line. The server
+        // keeps Rust's default (ignored), so a vanished client cannot kill it.
+        reset_sigpipe();
+    }
     let result = match args.command {
         Command::ImportOsim { osim, map, out } => cli::import_osim::run(&osim, &map, &out),
         Command::MomentArms { input, model } => cli::load_model(model.as_deref())
@@ -132,7 +185,7 @@ fn main() -> ExitCode {
         Command::Predict { input, model } => cli::load_model(model.as_deref())
             .and_then(|m| cli::read_input(&input).and_then(|t| cli::predict::run(&m, &t).map_err(|e| e.to_string()))),
         Command::ExportFe { input, format, model } => cli::load_model(model.as_deref())
-            .and_then(|m| cli::read_input(&input).and_then(|t| cli::export_fe::run(&m, &t, &format).map_err(|e| e.to_string()))),
+            .and_then(|m| cli::read_input(&input).and_then(|t| cli::export_fe::run(&m, &t, format).map_err(|e| e.to_string()))),
         Command::Validate { out, subjects, model } => cli::load_model(model.as_deref()).and_then(|m| {
             let mut progress = |line: &str| eprintln!("validate: {line}");
             legforce::validation::run(&m, &subjects, &out, &mut progress).map(|_| format!("wrote {}", out.join("REPORT.md").display()))
@@ -150,14 +203,21 @@ fn main() -> ExitCode {
         }),
         Command::Retune { db } => cli::service::retune(&cli::service::db_path(db.as_deref())),
         Command::Token(TokenCommand::Create { scope, db, label }) => {
-            cli::service::token_create(&cli::service::db_path(db.as_deref()), &scope, label.as_deref())
+            cli::service::token_create(&cli::service::db_path(db.as_deref()), scope.as_str(), label.as_deref())
         }
         Command::Openapi => cli::service::openapi(),
     };
     match result {
         Ok(out) => {
             if !out.is_empty() {
-                println!("{out}");
+                let mut stdout = std::io::stdout().lock();
+                // A reader that has gone away has what it wanted; that is not a failure.
+                if let Err(e) = writeln!(stdout, "{out}").and_then(|_| stdout.flush()) {
+                    if e.kind() != std::io::ErrorKind::BrokenPipe {
+                        eprintln!("legforce: stdout: {e}");
+                        return ExitCode::FAILURE;
+                    }
+                }
             }
             ExitCode::SUCCESS
         }

@@ -88,7 +88,8 @@ impl FromStr for Channel {
 // ---------------------------------------------------------------------------
 
 /// Braking task of a pedal condition.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
 pub enum Task {
     /// Right foot only on the foot plate.
     OneFootBraking,

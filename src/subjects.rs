@@ -70,19 +70,35 @@ pub struct Segments {
     pub leg_cm: f64,
 }
 
-/// Table 3-5: peak forces in the MVC tests, N.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// Table 3-5: peak force of each isometric MVC test, N (0 to 10000).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MvcForces {
+    #[schema(example = 301.0, minimum = 0.0, maximum = 10000.0)]
     pub knee_flexion: f64,
+    #[schema(example = 645.0, minimum = 0.0, maximum = 10000.0)]
     pub knee_extension: f64,
+    #[schema(example = 262.0, minimum = 0.0, maximum = 10000.0)]
     pub hip_flexion: f64,
+    #[schema(example = 553.0, minimum = 0.0, maximum = 10000.0)]
     pub hip_extension: f64,
+    #[schema(example = 228.0, minimum = 0.0, maximum = 10000.0)]
     pub hip_abduction: f64,
+    #[schema(example = 268.0, minimum = 0.0, maximum = 10000.0)]
     pub hip_adduction: f64,
 }
 
+/// MVC forces, N: what [`MvcForces::validate`] accepts.
+pub const MVC_FORCE_N: (f64, f64) = (0.0, 10_000.0);
+
 impl MvcForces {
+    pub fn validate(&self, prefix: &str) -> Result<(), crate::input::FieldError> {
+        for t in MvcTest::ALL {
+            crate::input::check_range(&crate::input::join(prefix, t.as_str()), self.get(t), MVC_FORCE_N, "N")?;
+        }
+        Ok(())
+    }
+
     pub fn get(&self, t: MvcTest) -> f64 {
         match t {
             MvcTest::KneeExtension => self.knee_extension,

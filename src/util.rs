@@ -12,6 +12,19 @@ pub fn hex(bytes: &[u8]) -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
+/// `x` times 10^`exp` as the nearest double to the decimal result: 16.7 shifted
+/// by -2 is 0.167, where 16.7 / 100.0 is 0.16699999999999998.
+pub fn shift10(x: f64, exp: i32) -> f64 {
+    if !x.is_finite() {
+        return x;
+    }
+    format!("{x:e}")
+        .split_once('e')
+        .and_then(|(m, e)| e.parse::<i32>().ok().map(|e| format!("{m}e{}", e + exp)))
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(x * 10f64.powi(exp))
+}
+
 /// Pearson correlation of two equally long samples; NaN when either has no spread.
 pub fn pearson(x: &[f64], y: &[f64]) -> f64 {
     let n = x.len() as f64;
@@ -26,5 +39,17 @@ pub fn pearson(x: &[f64], y: &[f64]) -> f64 {
         f64::NAN
     } else {
         sxy / (sxx * syy).sqrt()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn decimal_shifts_round_as_written() {
+        assert_eq!(super::shift10(16.7, -2), 0.167);
+        assert_eq!(super::shift10(42.8, -2).to_string(), "0.428");
+        assert_eq!(super::shift10(0.3958, 2), 39.58);
+        assert_eq!(super::shift10(-5.0, -1), -0.5);
+        assert!(super::shift10(f64::NAN, 2).is_nan());
     }
 }

@@ -35,11 +35,13 @@ fn a_processed_session_tunes_like_the_same_facts_by_hand() {
     let manifest = json!({"session_date": "2026-01-31", "channels": channels, "recordings": recordings});
     std::fs::write(dir.join("manifest.json"), manifest.to_string()).unwrap();
 
-    let session = serde_json::to_value(legforce::emg::process_manifest(&dir.join("manifest.json")).unwrap()).unwrap();
+    let processed = legforce::emg::process_manifest(&dir.join("manifest.json")).unwrap();
+    let session = serde_json::to_value(&processed).unwrap();
     for ch in CHANNELS {
         assert_eq!(session["channel_max"][ch]["test"], peak_test(ch), "{ch} peaks where designed");
     }
-    let input = legforce::tuning::from_session::tuning_input(&subject, &session).unwrap();
+    let typed_subject: legforce::tuning::TuningRequest = legforce::input::from_value(subject.clone()).unwrap();
+    let input = serde_json::to_value(legforce::tuning::from_session::tuning_input(&typed_subject, &processed)).unwrap();
     for test in tests {
         let (measured, designed) = (input["mvc_forces_N"][test].as_f64().unwrap(), subject["mvc_forces_N"][test].as_f64().unwrap());
         assert!((measured - designed - 2.0).abs() < 1e-6 * designed, "{test}: hold-window force {measured} vs {designed} + 2 N baseline");

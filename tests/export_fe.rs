@@ -1,7 +1,7 @@
 //! `legforce export-fe`: activations relative to Table A1, masses, and one
 //! LS-DYNA curve per muscle, from a request or from a prediction.
 
-use legforce::cli::export_fe;
+use legforce::cli::export_fe::{self, Format};
 use legforce::model::{Model, Side};
 use serde_json::{json, Value};
 
@@ -18,8 +18,8 @@ fn request(task: &str) -> Value {
 #[test]
 fn activations_are_relative_to_table_a1_and_masses_follow_the_formula() {
     let model = Model::embedded();
-    let prediction = legforce::tasks::predict_value(&model, &request("one_foot_braking")).unwrap();
-    let out: Value = serde_json::from_str(&export_fe::run(&model, &prediction.to_string(), "json").unwrap()).unwrap();
+    let prediction = serde_json::to_value(legforce::tasks::predict(&model, &legforce::input::from_value(request("one_foot_braking")).unwrap()).unwrap()).unwrap();
+    let out: Value = serde_json::from_str(&export_fe::run(&model, &prediction.to_string(), Format::Json).unwrap()).unwrap();
     let ms = out["muscles"].as_array().unwrap();
     assert_eq!(ms.len(), 35);
     for (m, p) in ms.iter().zip(prediction["muscles"].as_array().unwrap()) {
@@ -30,14 +30,14 @@ fn activations_are_relative_to_table_a1_and_masses_follow_the_formula() {
         assert!((m["mass_kg"].as_f64().unwrap() - mass).abs() < 1e-12);
     }
     // A request gives the same as its prediction.
-    let direct: Value = serde_json::from_str(&export_fe::run(&model, &request("one_foot_braking").to_string(), "json").unwrap()).unwrap();
+    let direct: Value = serde_json::from_str(&export_fe::run(&model, &request("one_foot_braking").to_string(), Format::Json).unwrap()).unwrap();
     assert_eq!(direct, out);
 }
 
 #[test]
 fn lsdyna_has_one_ramped_curve_per_muscle_and_side() {
     let model = Model::embedded();
-    let deck = export_fe::run(&model, &request("two_foot_bracing").to_string(), "lsdyna").unwrap();
+    let deck = export_fe::run(&model, &request("two_foot_bracing").to_string(), Format::Lsdyna).unwrap();
     assert_eq!(deck.lines().filter(|l| l.starts_with("*DEFINE_CURVE")).count(), 70);
     assert!(deck.contains("Soleus_right") && deck.contains("Soleus_left") && deck.trim_end().ends_with("*END"));
     // Each curve: 0 at t = 0, the target at 30 ms, held.
@@ -49,5 +49,4 @@ fn lsdyna_has_one_ramped_curve_per_muscle_and_side() {
     assert_eq!(pts[0], (0.0, 0.0));
     assert_eq!(pts[1].0, 0.03);
     assert!(pts[1].1 > 0.0 && pts[1].1 == pts[2].1);
-    assert!(export_fe::run(&model, &request("one_foot_braking").to_string(), "abaqus").unwrap_err().field == "--format");
 }

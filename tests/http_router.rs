@@ -115,6 +115,12 @@ async fn bad_subject_input_is_refused_naming_the_field_and_stores_nothing() {
         (with(&["anthropometry", "stature_cm"], json!("178")), 422, Some("anthropometry.stature_cm")),
         (with(&["anthropometry", "mass_kg"], json!(-3.0)), 422, Some("anthropometry.mass_kg")),
         (with(&["anthropometry", "mass_kg"], json!(0)), 422, Some("anthropometry.mass_kg")),
+        // The rule predictions and tuning apply (mass 20 to 300 kg, stature 100 to 250 cm):
+        // a subject stored outside it would break every later tuning run.
+        (with(&["anthropometry", "mass_kg"], json!(10.0)), 422, Some("anthropometry.mass_kg")),
+        (with(&["anthropometry", "mass_kg"], json!(1e308)), 422, Some("anthropometry.mass_kg")),
+        (with(&["anthropometry", "mass_kg"], json!(5e-324)), 422, Some("anthropometry.mass_kg")),
+        (with(&["anthropometry", "stature_cm"], json!(60.0)), 422, Some("anthropometry.stature_cm")),
         (with(&["anthropometry", "femur_cm"], json!(100.0)), 422, Some("anthropometry.femur_cm")),
         (with(&["anthropometry", "hip_to_hip_cm"], json!(5.0)), 422, Some("anthropometry.hip_to_hip_cm")),
         (with(&["anthropometry", "leg_cm"], json!(null)), 422, Some("anthropometry.leg_cm")),
@@ -147,6 +153,11 @@ async fn bad_subject_input_is_refused_naming_the_field_and_stores_nothing() {
     assert!(is_problem(&r));
     assert_eq!(app.call("GET", "/v1/subjects/abc", Some(READ), None).await.status, 404);
     assert_eq!(app.store.count_subjects().unwrap(), 0);
+    // A replacement obeys the same rule.
+    let id = create_subject(&app).await;
+    let r = app.call("PUT", &format!("/v1/subjects/{id}"), Some(WRITE), Some(&with(&["anthropometry", "mass_kg"], json!(10.0)))).await;
+    assert_eq!((r.status.as_u16(), r.body["field"].as_str()), (422, Some("anthropometry.mass_kg")), "{}", r.text);
+    assert_eq!(app.call("GET", &format!("/v1/subjects/{id}"), Some(READ), None).await.body["anthropometry"]["mass_kg"], 74.4);
 }
 
 #[tokio::test]
@@ -169,6 +180,7 @@ async fn bad_session_input_names_the_field_and_stores_nothing() {
         (edit(&|b| b["trials"][0]["test"] = json!("one_foot_braking_max_100")), "trials[0].test"),
         (edit(&|b| b["trials"][1]["test"] = b["trials"][0]["test"].clone()), "trials[1].test"),
         (edit(&|b| b["trials"][2]["pedal"]["force_x_N"] = json!("NaN")), "trials[2].pedal.force_x_N"),
+        (edit(&|b| b["trials"][2]["pedal"]["force_y_N"] = json!(-347.6)), "trials[2].pedal.force_y_N"),
         (edit(&|b| b["trials"][2]["posture"]["convention"] = json!("opensim")), "trials[2].posture.convention"),
         (edit(&|b| b["trials"][0]["posture"]["knee"] = json!(720)), "trials[0].posture.knee"),
         (edit(&|b| b["trials"] = json!([])), "trials"),
@@ -263,7 +275,8 @@ async fn batch_answers_one_result_per_request_in_order_and_a_bad_item_fails_only
     let res = r.body["results"].as_array().unwrap();
     assert_eq!(res.len(), 4);
     assert_eq!(res[1]["status"], 422);
-    assert_eq!(res[1]["body"]["field"], "subject_id");
+    // Neither a task request nor a load case: the error names the shape's key.
+    assert_eq!(res[1]["body"]["field"], "task");
     assert_eq!(res[2]["status"], 422);
     assert_eq!(res[2]["body"]["field"], "(body)");
     // Items 0 and 3 are the same request: same outcome (200 once the engine lands, 422 before).

@@ -98,7 +98,7 @@ async fn a_tuning_run_tunes_exactly_the_subjects_with_newer_sessions() {
     let run_id = run.body["id"].as_i64().unwrap();
     let body = wait_run(&app, run_id).await;
     assert_eq!(body["status"], "succeeded", "{body}");
-    assert_eq!(body["progress"], json!({"total": 2, "done": 2, "succeeded": 2, "failed": 0, "skipped": 0}));
+    assert_eq!(body["progress"], json!({"total": 2, "done": 2, "succeeded": 2, "failed": 0, "skipped": 0, "held": 0}));
     for s in body["subjects"].as_array().unwrap() {
         let cur = app.call("GET", &format!("/v1/subjects/{}/strength-profiles/current", s["subject_id"]), Some(READ), None).await;
         assert_eq!(cur.body["id"], s["profile_id"]);
@@ -107,7 +107,7 @@ async fn a_tuning_run_tunes_exactly_the_subjects_with_newer_sessions() {
     // A new session makes exactly that subject stale again.
     app.call("POST", &format!("/v1/subjects/{}/sessions", ids[0]), Some(WRITE), Some(&session_body("2026-03-01").to_string())).await;
     let run2 = app.call("POST", "/v1/tuning-runs", Some(ADMIN), None).await;
-    assert_eq!(run2.body["subjects"], json!([{"subject_id": ids[0], "status": "pending", "profile_id": null, "error": null}]));
+    assert_eq!(run2.body["subjects"], json!([{"subject_id": ids[0], "status": "pending", "profile_id": null, "error": null, "held_since": null}]));
     let body = wait_run(&app, run2.body["id"].as_i64().unwrap()).await;
     assert_eq!(body["status"], "succeeded");
     let hist = app.call("GET", &format!("/v1/subjects/{}/strength-profiles", ids[0]), Some(READ), None).await;

@@ -1,9 +1,16 @@
 //! Predictions: the response contract, equilibrium, the study's qualitative
 //! pattern (Table 4-4), symmetry, bounds, and bad input naming the field.
 
+use legforce::input::FieldError;
 use legforce::model::Model;
-use legforce::tasks::predict_value;
+use legforce::tasks::{predict, PredictionRequest};
 use serde_json::{json, Value};
+
+/// A request written as JSON, its answer read back as JSON: these tests read fields by name.
+fn predict_value(model: &Model, req: &Value) -> Result<Value, FieldError> {
+    let typed: PredictionRequest = legforce::input::from_value(req.clone())?;
+    Ok(serde_json::to_value(predict(model, &typed)?).unwrap())
+}
 
 const GROUPS: &str = r#"{"knee_flexors":0.6225,"knee_extensors":0.561,"hip_abductors":0.554,"hip_adductors":0.593}"#;
 
@@ -160,6 +167,10 @@ fn bad_input_names_the_field() {
         ("/posture/knee", json!(200.0), "posture.knee"),
         ("/posture/hip_flexion", json!(40.0), "posture.hip_flexion"),
         ("/pedal/force_x_N", json!("NaN"), "pedal.force_x_N"),
+        // The sign rule of sessions holds here too: the study's pedal forces are pushes.
+        ("/pedal/force_x_N", json!(-5.0), "pedal.force_x_N"),
+        ("/pedal/force_y_N", json!(-347.6), "pedal.force_y_N"),
+        ("/power", json!(3), "power"),
         ("/pedal/torque_z_Nm", json!("Infinity"), "pedal.torque_z_Nm"),
         ("/subject/femur_cm", json!(100.0), "subject.femur_cm"),
         ("/subject/leg_cm", json!(-4.0), "subject.leg_cm"),

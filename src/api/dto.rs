@@ -1,13 +1,13 @@
-//! Wire types of API v1: what the JSON looks like (serde) and what `openapi.yaml`
-//! says about it (utoipa). Units are in the field names (`_kg`, `_cm`, `_N`,
-//! `_Nm`, `_deg`); request types refuse unknown fields.
-//!
-//! The prediction and tuning bodies belong to `tasks::predict_value` and
-//! `tuning::tune_value`, which validate them; their types here only document them.
+//! Wire types of API v1 that belong to the service alone (problems, stored
+//! subjects, sessions, profiles, runs, the model). The computations' own types
+//! (prediction requests and responses, anthropometry, pedal, posture) are the
+//! domain types of `tasks`, re-exported here: one definition each. Units are in
+//! the field names (`_kg`, `_cm`, `_N`, `_Nm`, `_deg`); request types refuse
+//! unknown fields.
 
 use super::error::ApiError;
-use crate::input::FieldError;
-use crate::store::{Anthropometry, NewSubject, ProfileRow, RunRow, SessionRow, SubjectRow};
+use crate::input::{check_range, FieldError};
+use crate::store::{NewSubject, ProfileRow, RunRow, SessionRow, SubjectRow};
 use crate::subjects::{EmgChannel, TestName, EMG_MIN};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
@@ -15,61 +15,18 @@ use serde_json::{json, Value};
 use std::collections::{BTreeMap, BTreeSet};
 use utoipa::ToSchema;
 
-/// Baseline segment lengths of the model (cm): hip-to-hip, femur, leg. A subject's
-/// segments must lie within 0.5..2 times these.
-pub const BASELINE_SEGMENTS_CM: [(&str, f64); 3] = [("hip_to_hip_cm", 16.7), ("femur_cm", 39.58), ("leg_cm", 43.0)];
+pub use crate::subjects::MvcForces;
+pub use crate::tasks::conventions::{Pedal, SeedPosture};
+pub use crate::tasks::request::{Anthropometry, ProfileSelector, PredictionRequest};
+pub use crate::tasks::response::{Prediction, ProfileUsed};
 
 /// Deserialises `value` into `T`; a mismatch names the field (`trials[2].pedal.force_x_N`).
 pub fn from_value<T: DeserializeOwned>(value: Value) -> Result<T, ApiError> {
-    // serde would read a struct from an array too; every request body is an object.
-    if !value.is_object() {
-        return Err(ApiError::invalid("(body)", "must be a JSON object"));
-    }
-    serde_path_to_error::deserialize(value).map_err(|e| {
-        let path = e.path().to_string();
-        let msg = e.inner().to_string();
-        let path = if path == "." { String::new() } else { path };
-        // "NaN" / "Infinity" as strings: say what is wrong with them, as input::number does.
-        let msg = match msg.strip_prefix("invalid type: string \"").and_then(|r| r.split_once("\", expected f64")) {
-            Some((s, _)) if ["nan", "inf", "+inf", "-inf", "infinity", "+infinity", "-infinity"].contains(&s.to_ascii_lowercase().as_str()) => {
-                format!("must be a finite number, got \"{s}\"")
-            }
-            _ => msg,
-        };
-        // serde reports a missing field against its parent; name the field itself.
-        let field = match msg.strip_prefix("missing field `").and_then(|r| r.split('`').next()) {
-            Some(name) => crate::input::join(&path, name),
-            None if path.is_empty() => "(body)".to_string(),
-            None => path,
-        };
-        ApiError::Invalid(FieldError::new(field, msg))
-    })
+    crate::input::from_value(value).map_err(ApiError::Invalid)
 }
 
 fn finite(field: &str, x: f64) -> Result<(), FieldError> {
-    if x.is_finite() {
-        Ok(())
-    } else {
-        Err(FieldError::new(field, "must be a finite number"))
-    }
-}
-
-fn positive(field: &str, x: f64) -> Result<(), FieldError> {
-    finite(field, x)?;
-    if x > 0.0 {
-        Ok(())
-    } else {
-        Err(FieldError::new(field, format!("must be positive, got {x}")))
-    }
-}
-
-fn non_negative(field: &str, x: f64) -> Result<(), FieldError> {
-    finite(field, x)?;
-    if x >= 0.0 {
-        Ok(())
-    } else {
-        Err(FieldError::new(field, format!("must not be negative, got {x}")))
-    }
+    check_range(field, x, (f64::MIN, f64::MAX), "")
 }
 
 // ---------------------------------------------------------------------------
@@ -77,7 +34,7 @@ fn non_negative(field: &str, x: f64) -> Result<(), FieldError> {
 // ---------------------------------------------------------------------------
 
 /// RFC 9457 problem details (`application/problem+json`).
-#[derive(Serialize, Deserialize, ToSchema)]
+#[derive(Clone, Debug, Serialize, Deserialize, ToSchema)]
 pub struct Problem {
     /// Relative URI of the problem type, `/problems/<slug>`.
     #[serde(rename = "type")]
@@ -93,7 +50,7 @@ pub struct Problem {
     pub errors: Option<Vec<FieldProblem>>,
 }
 
-#[derive(Serialize, Deserialize, ToSchema)]
+#[derive(Clone, Debug, Serialize, Deserialize, ToSchema)]
 pub struct FieldProblem {
     pub field: String,
     pub reason: String,
@@ -103,58 +60,6 @@ pub struct FieldProblem {
 // Subjects
 // ---------------------------------------------------------------------------
 
-/// Anthropometry as the model scales to it. Segment lengths are distances between
-/// joint centres and must be 0.5..2 times the model's baseline (16.7, 39.58, 43.0 cm).
-#[derive(Clone, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
-pub struct AnthropometryDto {
-    /// Body mass, kg (> 0).
-    #[schema(example = 74.4, exclusive_minimum = 0.0)]
-    pub mass_kg: f64,
-    /// Standing height, cm (> 0).
-    #[schema(example = 178.4, exclusive_minimum = 0.0)]
-    pub stature_cm: f64,
-    /// Inter H-point (hip joint centre) distance, cm.
-    #[schema(example = 16.7, minimum = 8.35, maximum = 33.4)]
-    pub hip_to_hip_cm: f64,
-    /// Hip to knee joint centre, cm.
-    #[schema(example = 42.8, minimum = 19.79, maximum = 79.16)]
-    pub femur_cm: f64,
-    /// Knee to ankle joint centre, cm.
-    #[schema(example = 41.2, minimum = 21.5, maximum = 86.0)]
-    pub leg_cm: f64,
-}
-
-impl AnthropometryDto {
-    pub fn validate(&self, prefix: &str) -> Result<Anthropometry, FieldError> {
-        let f = |k: &str| crate::input::join(prefix, k);
-        positive(&f("mass_kg"), self.mass_kg)?;
-        positive(&f("stature_cm"), self.stature_cm)?;
-        for ((name, base), x) in BASELINE_SEGMENTS_CM.iter().zip([self.hip_to_hip_cm, self.femur_cm, self.leg_cm]) {
-            positive(&f(name), x)?;
-            if !(0.5 * base..=2.0 * base).contains(&x) {
-                return Err(FieldError::new(
-                    f(name),
-                    format!("must be within 0.5..2 times the model's {base} cm ({:.2}..{:.2} cm), got {x}", 0.5 * base, 2.0 * base),
-                ));
-            }
-        }
-        Ok(Anthropometry {
-            mass_kg: self.mass_kg,
-            stature_cm: self.stature_cm,
-            hip_to_hip_cm: self.hip_to_hip_cm,
-            femur_cm: self.femur_cm,
-            leg_cm: self.leg_cm,
-        })
-    }
-}
-
-impl From<&Anthropometry> for AnthropometryDto {
-    fn from(a: &Anthropometry) -> Self {
-        AnthropometryDto { mass_kg: a.mass_kg, stature_cm: a.stature_cm, hip_to_hip_cm: a.hip_to_hip_cm, femur_cm: a.femur_cm, leg_cm: a.leg_cm }
-    }
-}
-
 /// A subject to create, or the full replacement in an update.
 #[derive(Serialize, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
@@ -163,7 +68,7 @@ pub struct SubjectInput {
     pub name: Option<String>,
     #[serde(default)]
     pub label: Option<String>,
-    pub anthropometry: AnthropometryDto,
+    pub anthropometry: Anthropometry,
 }
 
 impl SubjectInput {
@@ -173,7 +78,8 @@ impl SubjectInput {
                 return Err(FieldError::new(k, "must be at most 200 bytes"));
             }
         }
-        Ok(NewSubject { name: self.name.clone(), label: self.label.clone(), anthropometry: self.anthropometry.validate("anthropometry")? })
+        self.anthropometry.validate("anthropometry")?;
+        Ok(NewSubject { name: self.name.clone(), label: self.label.clone(), anthropometry: self.anthropometry.clone() })
     }
 }
 
@@ -182,7 +88,7 @@ pub struct Subject {
     pub id: i64,
     pub name: Option<String>,
     pub label: Option<String>,
-    pub anthropometry: AnthropometryDto,
+    pub anthropometry: Anthropometry,
     /// UTC, RFC 3339.
     pub created_at: String,
     pub updated_at: String,
@@ -194,7 +100,7 @@ impl From<&SubjectRow> for Subject {
             id: r.id,
             name: r.name.clone(),
             label: r.label.clone(),
-            anthropometry: (&r.anthropometry).into(),
+            anthropometry: r.anthropometry.clone(),
             created_at: r.created_at.clone(),
             updated_at: r.updated_at.clone(),
         }
@@ -212,59 +118,6 @@ pub struct SubjectPage {
 // Sessions
 // ---------------------------------------------------------------------------
 
-/// Peak force of each isometric MVC test, N (>= 0).
-#[derive(Clone, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
-pub struct MvcForcesDto {
-    #[schema(minimum = 0.0)]
-    pub knee_extension: f64,
-    #[schema(minimum = 0.0)]
-    pub knee_flexion: f64,
-    #[schema(minimum = 0.0)]
-    pub hip_extension: f64,
-    #[schema(minimum = 0.0)]
-    pub hip_flexion: f64,
-    #[schema(minimum = 0.0)]
-    pub hip_abduction: f64,
-    #[schema(minimum = 0.0)]
-    pub hip_adduction: f64,
-}
-
-/// Foot-plate loads, as the study's Appendix C prints them: X force (fore-aft) and
-/// Y force (vertical) in N, >= 0; torque about the plate's Z axis at the foot centre,
-/// N·m, may be negative. Two-foot bracing values are the plate totals (both feet).
-#[derive(Clone, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
-pub struct PedalDto {
-    #[serde(rename = "force_x_N")]
-    #[schema(minimum = 0.0)]
-    pub force_x_n: f64,
-    #[serde(rename = "force_y_N")]
-    #[schema(minimum = 0.0)]
-    pub force_y_n: f64,
-    #[serde(rename = "torque_z_Nm")]
-    pub torque_z_nm: f64,
-}
-
-/// A posture in the study's ("seed") convention, degrees as the study prints them:
-/// hip flexion and abduction angles, the included knee angle (180 = straight) and the
-/// ankle angle.
-#[derive(Clone, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
-pub struct SeedPostureDto {
-    /// Always "seed".
-    #[schema(example = "seed", pattern = "^seed$")]
-    pub convention: String,
-    #[schema(minimum = 0.0, maximum = 360.0)]
-    pub hip_flexion: f64,
-    #[schema(minimum = 0.0, maximum = 360.0)]
-    pub hip_abduction: f64,
-    #[schema(minimum = 0.0, maximum = 360.0)]
-    pub knee: f64,
-    #[schema(minimum = 0.0, maximum = 360.0)]
-    pub ankle: f64,
-}
-
 /// One braking/bracing trial of a session.
 #[derive(Clone, Serialize, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
@@ -272,8 +125,8 @@ pub struct TrialDto {
     /// A condition name: `{one_foot_braking,two_foot_bracing}_{max,half}_{120,105,90}`.
     #[schema(example = "one_foot_braking_max_90", pattern = "^(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90)$")]
     pub test: String,
-    pub pedal: PedalDto,
-    pub posture: SeedPostureDto,
+    pub pedal: Pedal,
+    pub posture: SeedPosture,
 }
 
 /// Where a channel's maximum EMG was recorded, and the measured activation there (0..1].
@@ -299,7 +152,7 @@ pub struct SessionInput {
     #[serde(default)]
     #[schema(example = "2026-01-31", format = Date, pattern = "^[0-9]{4}-[0-9]{2}-[0-9]{2}$")]
     pub session_date: Option<String>,
-    pub mvc_forces_N: MvcForcesDto,
+    pub mvc_forces_N: MvcForces,
     #[schema(min_items = 1)]
     pub trials: Vec<TrialDto>,
     /// Per test name (a trial's or an MVC test), per EMG channel (MG, LG, SOL, TA, RF,
@@ -348,17 +201,7 @@ impl SessionInput {
                 return Err(FieldError::new("session_date", format!("must be a date YYYY-MM-DD, got {d:?}")));
             }
         }
-        let m = &self.mvc_forces_N;
-        for (k, x) in [
-            ("knee_extension", m.knee_extension),
-            ("knee_flexion", m.knee_flexion),
-            ("hip_extension", m.hip_extension),
-            ("hip_flexion", m.hip_flexion),
-            ("hip_abduction", m.hip_abduction),
-            ("hip_adduction", m.hip_adduction),
-        ] {
-            non_negative(&format!("mvc_forces_N.{k}"), x)?;
-        }
+        self.mvc_forces_N.validate("mvc_forces_N")?;
         if self.trials.is_empty() {
             return Err(FieldError::new("trials", "must hold at least one trial"));
         }
@@ -372,19 +215,8 @@ impl SessionInput {
             if !seen.insert(t.test.as_str()) {
                 return Err(FieldError::new(format!("{p}.test"), format!("duplicate trial {:?}", t.test)));
             }
-            non_negative(&format!("{p}.pedal.force_x_N"), t.pedal.force_x_n)?;
-            non_negative(&format!("{p}.pedal.force_y_N"), t.pedal.force_y_n)?;
-            finite(&format!("{p}.pedal.torque_z_Nm"), t.pedal.torque_z_nm)?;
-            if t.posture.convention != "seed" {
-                return Err(FieldError::new(format!("{p}.posture.convention"), "must be \"seed\""));
-            }
-            for (k, x) in [("hip_flexion", t.posture.hip_flexion), ("hip_abduction", t.posture.hip_abduction), ("knee", t.posture.knee), ("ankle", t.posture.ankle)] {
-                let f = format!("{p}.posture.{k}");
-                finite(&f, x)?;
-                if !(0.0..=360.0).contains(&x) {
-                    return Err(FieldError::new(f, format!("must be an angle in degrees within 0..360, got {x}")));
-                }
-            }
+            t.pedal.validate(&format!("{p}.pedal"))?;
+            t.posture.validate(&format!("{p}.posture"))?;
         }
         for (test, levels) in &self.emg {
             let p = format!("emg.{test}");
@@ -429,7 +261,7 @@ pub struct Session {
     pub subject_id: i64,
     pub session_date: Option<String>,
     pub created_at: String,
-    pub mvc_forces_N: MvcForcesDto,
+    pub mvc_forces_N: MvcForces,
     pub trials: Vec<TrialDto>,
     pub emg: BTreeMap<String, BTreeMap<String, f64>>,
     pub emg_max: BTreeMap<String, EmgMaxDto>,
@@ -552,68 +384,7 @@ pub struct SessionPage {
 // Strength
 // ---------------------------------------------------------------------------
 
-/// Strength factors per Table 4-1 group: each multiplies the group's Table A1 strengths.
-#[derive(Serialize, Deserialize, ToSchema)]
-pub struct GroupFactors {
-    pub knee_flexors: f64,
-    pub knee_extensors: f64,
-    pub hip_abductors: f64,
-    pub hip_adductors: f64,
-}
-
-/// One EMG channel's comparison in the tuning.
-#[derive(Serialize, Deserialize, ToSchema)]
-pub struct TuningChannel {
-    #[schema(example = "RF")]
-    pub channel: String,
-    /// The test simulated (the channel's emg_max trial).
-    #[schema(example = "knee_extension")]
-    pub trial: String,
-    pub measured_activation: f64,
-    pub model_activation: f64,
-    /// model_activation / measured_activation.
-    pub ratio: f64,
-    /// Table 4-1 group the channel tunes.
-    #[schema(example = "knee_extensors")]
-    pub group: String,
-    /// The trial's min/max level (largest activation), dimensionless; may exceed 1.
-    pub beta: f64,
-    /// Whether the channel's muscle sits at the min/max level (within 1e-4 relative of beta).
-    pub at_max_level: bool,
-    /// Whether the ratio enters the group factor (false: the muscle is idle in its trial).
-    pub used: bool,
-    /// Activation of each model muscle behind the channel, dimensionless.
-    #[schema(value_type = Object)]
-    pub muscle_activations: Value,
-    /// The study's own label of the trial (Appendix D), when given.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub trial_label: Option<String>,
-}
-
-/// tune_value's output.
-#[derive(Serialize, Deserialize, ToSchema)]
-pub struct TuningResult {
-    pub channels: Vec<TuningChannel>,
-    pub group_factors: GroupFactors,
-    pub warnings: Vec<String>,
-}
-
-/// tune_value's input: the shape of a `subjects/subjectNN.json` file (see subjects/README.md).
-#[derive(Serialize, Deserialize, ToSchema)]
-#[allow(non_snake_case)]
-pub struct TuningInput {
-    /// `{"mass_kg":..,"stature_cm":..}`
-    #[schema(value_type = Object)]
-    pub anthropometry: Value,
-    /// `{"hip_to_hip_cm":..,"femur_cm":..,"leg_cm":..}`
-    #[schema(value_type = Object)]
-    pub segments: Value,
-    pub mvc_forces_N: MvcForcesDto,
-    /// `[{"test":..,"pedal":{..},"posture":{..},"emg":{channel: level}}]` (emg optional).
-    #[schema(value_type = Vec<Object>)]
-    pub conditions: Vec<Value>,
-    pub emg_max: BTreeMap<String, EmgMaxDto>,
-}
+pub use crate::tuning::{TunedGroupFactors, TuningChannel, TuningReport, TuningRequest};
 
 /// A stored strength profile version.
 #[derive(Serialize, Deserialize, ToSchema)]
@@ -626,8 +397,8 @@ pub struct StrengthProfile {
     pub session_ids: Vec<i64>,
     /// The subject's newest session when computed; a newer session makes the profile stale.
     pub basis_session_id: i64,
-    pub group_factors: GroupFactors,
-    pub tuning: TuningResult,
+    pub group_factors: TunedGroupFactors,
+    pub tuning: TuningReport,
     /// The tuning run that computed it (null: POST strength-tuning).
     pub tuning_run_id: Option<i64>,
     pub created_at: String,
@@ -659,21 +430,27 @@ pub struct RunProgress {
     pub failed: usize,
     /// Already up to date when their turn came (another run tuned them).
     pub skipped: usize,
+    /// Held back, not tuned (an earlier failure on unchanged data); counted in total and done.
+    pub held: usize,
 }
 
 #[derive(Serialize, Deserialize, ToSchema)]
 pub struct RunSubjectOutcome {
     pub subject_id: i64,
-    /// pending, succeeded, failed or skipped.
+    /// pending, succeeded, failed, skipped or held (held back by an earlier failure on
+    /// unchanged data; `error` is that failure's reason).
     pub status: String,
     pub profile_id: Option<i64>,
     pub error: Option<String>,
+    /// For status held: when the failure that holds the subject back happened (RFC 3339).
+    pub held_since: Option<String>,
 }
 
 #[derive(Serialize, Deserialize, ToSchema)]
 pub struct TuningRun {
     pub id: i64,
-    /// running, succeeded, failed (some subject failed) or interrupted (the process stopped mid-run).
+    /// running, succeeded, failed (some subject failed in this run; held subjects do not
+    /// count) or interrupted (the process stopped mid-run).
     pub status: String,
     pub created_at: String,
     pub finished_at: Option<String>,
@@ -688,181 +465,17 @@ pub fn run_json(r: &RunRow) -> Value {
         "id": r.id, "status": r.status, "created_at": r.created_at, "finished_at": r.finished_at,
         "progress": {
             "total": r.subjects.len(), "done": r.subjects.len() - pending,
-            "succeeded": count("succeeded"), "failed": count("failed"), "skipped": count("skipped"),
+            "succeeded": count("succeeded"), "failed": count("failed"), "skipped": count("skipped"), "held": count("held"),
         },
         "subjects": r.subjects.iter().map(|s| json!({
-            "subject_id": s.subject_id, "status": s.status, "profile_id": s.profile_id, "error": s.error,
+            "subject_id": s.subject_id, "status": s.status, "profile_id": s.profile_id, "error": s.error, "held_since": s.held_since,
         })).collect::<Vec<_>>(),
     })
 }
 
 // ---------------------------------------------------------------------------
-// Predictions (documented here, validated by tasks::predict_value)
+// Predictions (the request and response are the domain types of `tasks`)
 // ---------------------------------------------------------------------------
-
-/// `{"groups": GroupFactors}`: strength factors to apply.
-#[derive(Serialize, Deserialize, ToSchema)]
-pub struct StrengthInput {
-    pub groups: GroupFactors,
-}
-
-/// A prediction request: predict_value's own request (`subject` and `strength` inline),
-/// or `subject_id` with `profile` in their place (the service substitutes the stored
-/// anthropometry and the profile's group factors). predict_value validates the rest.
-#[derive(Serialize, Deserialize, ToSchema)]
-#[serde(untagged)]
-pub enum PredictionRequest {
-    Inline(InlinePrediction),
-    BySubject(SubjectPrediction),
-}
-
-#[derive(Serialize, Deserialize, ToSchema)]
-pub struct InlinePrediction {
-    pub subject: AnthropometryDto,
-    pub strength: StrengthInput,
-    /// one_foot_braking or two_foot_bracing.
-    #[schema(example = "one_foot_braking")]
-    pub task: String,
-    /// `{"convention":"seed","hip_flexion":..,"hip_abduction":..,"knee":..,"ankle":..}`, degrees.
-    #[schema(value_type = Object)]
-    pub posture: Value,
-    pub pedal: PedalDto,
-    /// Recruitment criterion, e.g. "minmax".
-    #[schema(example = "minmax")]
-    pub criterion: Option<String>,
-}
-
-#[derive(Serialize, Deserialize, ToSchema)]
-pub struct SubjectPrediction {
-    /// A stored subject.
-    #[schema(minimum = 1)]
-    pub subject_id: i64,
-    /// "current" or a profile version number.
-    pub profile: ProfileSelector,
-    #[schema(example = "one_foot_braking")]
-    pub task: String,
-    #[schema(value_type = Object)]
-    pub posture: Value,
-    pub pedal: PedalDto,
-    #[schema(example = "minmax")]
-    pub criterion: Option<String>,
-}
-
-/// "current" or a profile version number (1, 2, ...).
-#[derive(Serialize, Deserialize, ToSchema)]
-#[serde(untagged)]
-pub enum ProfileSelector {
-    Named(ProfileName),
-    /// A version number, 1 or more.
-    Version(i64),
-}
-
-#[derive(Serialize, Deserialize, ToSchema)]
-#[serde(rename_all = "lowercase")]
-pub enum ProfileName {
-    /// The subject's newest profile version.
-    Current,
-}
-
-/// Which stored data a prediction by `subject_id` used.
-#[derive(Serialize, Deserialize, ToSchema)]
-pub struct ProfileUsed {
-    pub subject_id: i64,
-    pub profile_id: i64,
-    pub version: i64,
-}
-
-#[derive(Serialize, Deserialize, ToSchema)]
-pub struct MuscleForce {
-    #[schema(example = "Soleus")]
-    pub name: String,
-    /// right or left.
-    pub side: String,
-    /// Muscle force, N (>= 0).
-    #[serde(rename = "force_N")]
-    pub force_n: f64,
-    /// force / strength, 0..1 within strength.
-    pub activation: f64,
-    /// The strength used (Table A1 times the group factor), N.
-    #[serde(rename = "strength_N")]
-    pub strength_n: f64,
-    /// Table 4-1 strength group (null: Piriformis).
-    pub group: Option<String>,
-    /// Muscle-tendon path length at the posture, m.
-    pub length_m: f64,
-    /// Muscle mass at the posture, 1056 kg/m^3 x PCSA x cos(pennation) x length, kg.
-    pub mass_kg: f64,
-}
-
-/// One interior-point solve of the recruitment.
-#[derive(Serialize, Deserialize, ToSchema)]
-pub struct SolverStage {
-    /// right or left.
-    pub side: String,
-    /// e.g. minmax-lp, min-norm-soc, lex-level-2, elastic-feasibility.
-    pub name: String,
-    /// Clarabel's status, e.g. Solved.
-    pub status: String,
-    pub iterations: u32,
-    /// Setup plus solve time, microseconds.
-    pub time_us: f64,
-}
-
-#[derive(Serialize, Deserialize, ToSchema)]
-pub struct SolverInfo {
-    /// The solver outcome, e.g. "Solved".
-    pub status: String,
-    pub iterations: u32,
-    /// Recruitment time summed over the legs, microseconds.
-    pub solve_time_us: f64,
-    /// Kinematics, lengths, moment arms and load Jacobians, microseconds.
-    pub geometry_time_us: f64,
-    pub stages: Vec<SolverStage>,
-}
-
-/// predict_value's response.
-#[derive(Serialize, Deserialize, ToSchema)]
-#[allow(non_snake_case)]
-pub struct Prediction {
-    /// The largest muscle activation (the min/max criterion's beta).
-    pub max_activation: f64,
-    /// Whether every muscle stays within its strength (max_activation <= 1).
-    pub within_strength: bool,
-    pub muscles: Vec<MuscleForce>,
-    /// Per side, per OpenSim coordinate (hip_flexion, hip_adduction, hip_rotation,
-    /// knee_angle, ankle_angle, subtalar_angle): the moment the muscles must supply, N·m.
-    #[schema(value_type = Object)]
-    pub joint_moments_Nm: Value,
-    /// Per side, per joint (hip, knee, ankle): reaction force [x, y, z], N.
-    #[schema(value_type = Object)]
-    pub joint_reactions_N: Value,
-    /// Moments carried by supports rather than muscles, N·m.
-    #[schema(value_type = Object)]
-    pub supports_Nm: Value,
-    /// The posture as OpenSim coordinates, degrees, per side.
-    #[schema(value_type = Object)]
-    pub model_posture_deg: Value,
-    /// Per side, per joint (hip, knee, ankle): the part of the joint force that muscle tension alone produces [x, y, z], N.
-    #[schema(value_type = Object)]
-    pub muscle_joint_forces_N: Value,
-    /// Per side: free footplate reactions (force_z_N, moment_x_Nm, moment_y_Nm) when `supports` is "cartesian".
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    #[schema(value_type = Option<Object>)]
-    pub plate_reactions: Option<Value>,
-    /// The recruitment criterion used: minmax, minmax_lexicographic, polynomial2 or polynomial3.
-    pub criterion: String,
-    /// The task, for task requests.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub task: Option<String>,
-    /// The subject the model was scaled to: mass_kg, stature_cm, segment_lengths_m.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    #[schema(value_type = Option<Object>)]
-    pub subject: Option<Value>,
-    pub solver: SolverInfo,
-    /// Present when the request named `subject_id`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub profile_used: Option<ProfileUsed>,
-}
 
 #[derive(Serialize, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
@@ -877,9 +490,15 @@ pub struct BatchRequest {
 #[derive(Serialize, Deserialize, ToSchema)]
 pub struct BatchItem {
     pub status: u16,
-    /// A Prediction (status 200) or a Problem.
-    #[schema(value_type = Object)]
-    pub body: Value,
+    pub body: BatchBody,
+}
+
+/// A Prediction (status 200) or a Problem (any other status).
+#[derive(Serialize, Deserialize, ToSchema)]
+#[serde(untagged)]
+pub enum BatchBody {
+    Prediction(Box<Prediction>),
+    Problem(Problem),
 }
 
 #[derive(Serialize, Deserialize, ToSchema)]

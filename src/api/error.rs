@@ -8,7 +8,7 @@ use crate::input::FieldError;
 use crate::store::StoreError;
 use axum::http::{header, HeaderValue, StatusCode};
 use axum::response::{IntoResponse, Response};
-use serde_json::{json, Value};
+use super::dto::{FieldProblem, Problem};
 
 pub const PROBLEM_JSON: &str = "application/problem+json";
 
@@ -72,7 +72,7 @@ impl ApiError {
     }
 
     /// The problem document (RFC 9457). `type` is a relative URI: `/problems/<slug>`.
-    pub fn problem(&self) -> Value {
+    pub fn problem(&self) -> Problem {
         let status = self.status();
         let (slug, title, detail) = match self {
             ApiError::MalformedJson(m) => ("malformed-json", "Malformed JSON", m.clone()),
@@ -95,16 +95,19 @@ impl ApiError {
             ApiError::Unavailable(m) => ("unavailable", "Service unavailable", m.clone()),
             ApiError::Internal(_) => ("internal", "Internal error", "the server failed; the cause is in its log".into()),
         };
-        let mut p = json!({"type": format!("/problems/{slug}"), "title": title, "status": status.as_u16(), "detail": detail});
-        if let ApiError::Invalid(e) = self {
-            p["field"] = json!(e.field);
-            p["errors"] = json!([{"field": e.field, "reason": e.reason}]);
+        let (field, reason) = match self {
+            ApiError::Invalid(e) => (Some(e.field.clone()), e.reason.clone()),
+            ApiError::IdempotencyMismatch(_) => (Some("Idempotency-Key".to_string()), "already used with a different request body".to_string()),
+            _ => (None, String::new()),
+        };
+        Problem {
+            type_: format!("/problems/{slug}"),
+            title: title.into(),
+            status: status.as_u16(),
+            detail,
+            errors: field.clone().map(|field| vec![FieldProblem { field, reason }]),
+            field,
         }
-        if let ApiError::IdempotencyMismatch(_) = self {
-            p["field"] = json!("Idempotency-Key");
-            p["errors"] = json!([{"field": "Idempotency-Key", "reason": "already used with a different request body"}]);
-        }
-        p
     }
 }
 
@@ -114,7 +117,8 @@ impl IntoResponse for ApiError {
             tracing::error!(%cause, "internal error");
         }
         let status = self.status();
-        let mut resp = (status, self.problem().to_string()).into_response();
+        let body = serde_json::to_string(&self.problem()).expect("a problem serialises");
+        let mut resp = (status, body).into_response();
         resp.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON));
         if status == StatusCode::UNAUTHORIZED {
             resp.headers_mut().insert(header::WWW_AUTHENTICATE, HeaderValue::from_static("Bearer"));

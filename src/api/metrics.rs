@@ -69,10 +69,8 @@ impl Metrics {
     }
 
     /// Records `solver.solve_time_us` of a prediction response, if it has one.
-    pub fn observe_prediction(&self, prediction: &serde_json::Value) {
-        if let Some(us) = prediction.pointer("/solver/solve_time_us").and_then(|v| v.as_f64()) {
-            self.lock().solve.observe(us * 1e-6);
-        }
+    pub fn observe_prediction(&self, prediction: &crate::tasks::Prediction) {
+        self.lock().solve.observe(prediction.solver.solve_time_us as f64 * 1e-6);
     }
 
     pub fn observe_tuning(&self, seconds: f64) {

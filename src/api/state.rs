@@ -4,6 +4,7 @@ use super::error::ApiError;
 use super::metrics::Metrics;
 use crate::input::FieldError;
 use crate::model::Model;
+use crate::tasks::{Prediction, PredictionRequest};
 use serde_json::Value;
 use crate::store::{Store, StoreError};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -38,20 +39,22 @@ impl Default for Limits {
     }
 }
 
-/// A model computation on a JSON request: predict_value or tune_value.
-pub type EngineFn = fn(&Model, &Value) -> Result<Value, FieldError>;
+/// The prediction the service calls (`tasks::predict`).
+pub type PredictFn = fn(&Model, &PredictionRequest) -> Result<Prediction, FieldError>;
+/// The tuning the service calls on a subject file's JSON (`tuning::tune_value`).
+pub type TuneFn = fn(&Model, &Value) -> Result<Value, FieldError>;
 
-/// The computations the service calls: `tasks::predict_value` and `tuning::tune_value`
-/// (tests substitute stand-ins to exercise the service around them).
+/// The computations the service calls (tests substitute stand-ins to exercise
+/// the service around them).
 #[derive(Clone, Copy)]
 pub struct Engine {
-    pub predict: EngineFn,
-    pub tune: EngineFn,
+    pub predict: PredictFn,
+    pub tune: TuneFn,
 }
 
 impl Default for Engine {
     fn default() -> Self {
-        Engine { predict: crate::tasks::predict_value, tune: crate::tuning::tune_value }
+        Engine { predict: crate::tasks::predict, tune: crate::tuning::tune_value }
     }
 }
 

@@ -9,7 +9,8 @@
 //! 30 ms and is held after (Figure 5-2); time in seconds.
 
 use crate::input::{self, FieldError};
-use crate::model::{Model, Side};
+use crate::model::Model;
+use crate::tasks::{self, Prediction, PredictionRequest};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 
@@ -20,6 +21,15 @@ pub const HOLD_UNTIL_S: f64 = 1.0;
 /// First curve id; muscles count up from here, right leg then left.
 pub const FIRST_CURVE_ID: u32 = 1001;
 
+/// What `--format` accepts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// `*DEFINE_CURVE` cards, one per muscle (LS-DYNA keyword format).
+    Lsdyna,
+    /// The same numbers as JSON.
+    Json,
+}
+
 pub struct FeMuscle {
     pub name: String,
     pub side: String,
@@ -29,27 +39,30 @@ pub struct FeMuscle {
     pub curve_id: u32,
 }
 
-/// Accept a prediction response (it has `muscles`) or a request (predicted first).
-pub fn muscles(model: &Model, v: &Value) -> Result<Vec<FeMuscle>, FieldError> {
-    let prediction = if v.get("muscles").is_some() && v.get("max_activation").is_some() { v.clone() } else { crate::tasks::predict_value(model, v)? };
-    let list = input::array(&prediction["muscles"], "muscles")?;
-    let mut out = Vec::with_capacity(list.len());
-    for (i, m) in list.iter().enumerate() {
+/// A prediction response (it has `muscles` and `max_activation`), or a request, predicted first.
+pub fn prediction(model: &Model, v: Value) -> Result<Prediction, FieldError> {
+    if v.get("muscles").is_some() && v.get("max_activation").is_some() {
+        input::from_value(v)
+    } else {
+        tasks::predict(model, &input::from_value::<PredictionRequest>(v)?)
+    }
+}
+
+pub fn muscles(model: &Model, prediction: &Prediction) -> Result<Vec<FeMuscle>, FieldError> {
+    let mut out = Vec::with_capacity(prediction.muscles.len());
+    for (i, m) in prediction.muscles.iter().enumerate() {
         let field = format!("muscles[{i}]");
-        let o = input::object(m, &field)?;
-        let name = input::string(input::required(o, "name", &field)?, &format!("{field}.name"))?.to_string();
-        let side_s = input::string(input::required(o, "side", &field)?, &format!("{field}.side"))?;
-        let side = Side::parse(side_s).ok_or_else(|| FieldError::new(format!("{field}.side"), "must be right or left"))?;
-        let idx = model.muscle_index(side, &name).ok_or_else(|| FieldError::new(format!("{field}.name"), format!("unknown muscle {name}")))?;
+        let idx = model.muscle_index(m.side, &m.name).ok_or_else(|| FieldError::new(format!("{field}.name"), format!("unknown muscle {}", m.name)))?;
         let muscle = &model.muscles[idx];
-        let force_n = input::number(input::required(o, "force_N", &field)?, &format!("{field}.force_N"))?;
-        let length = input::number(input::required(o, "length_m", &field)?, &format!("{field}.length_m"))?;
+        for (k, x) in [("force_N", m.force_n), ("length_m", m.length_m)] {
+            input::check_range(&format!("{field}.{k}"), x, (0.0, f64::MAX), if k == "force_N" { "N" } else { "m" })?;
+        }
         out.push(FeMuscle {
-            name,
-            side: side.name().into(),
-            force_n,
-            table_a1_activation: force_n / muscle.strength_n,
-            mass_kg: crate::tasks::muscle_mass_kg(muscle, length),
+            name: m.name.clone(),
+            side: m.side.name().into(),
+            force_n: m.force_n,
+            table_a1_activation: m.force_n / muscle.strength_n,
+            mass_kg: tasks::muscle_mass_kg(muscle, m.length_m),
             curve_id: FIRST_CURVE_ID + i as u32,
         });
     }
@@ -82,12 +95,11 @@ pub fn to_lsdyna(ms: &[FeMuscle]) -> String {
     s
 }
 
-pub fn run(model: &Model, text: &str, format: &str) -> Result<String, FieldError> {
-    let v = input::parse(text)?;
-    let ms = muscles(model, &v)?;
-    match format {
-        "lsdyna" => Ok(to_lsdyna(&ms)),
-        "json" => Ok(serde_json::to_string_pretty(&to_json(&ms)).expect("JSON values serialize")),
-        other => Err(FieldError::new("--format", format!("unknown format {other} (expected lsdyna or json)"))),
-    }
+pub fn run(model: &Model, text: &str, format: Format) -> Result<String, FieldError> {
+    let p = prediction(model, input::parse(text)?)?;
+    let ms = muscles(model, &p)?;
+    Ok(match format {
+        Format::Lsdyna => to_lsdyna(&ms),
+        Format::Json => super::pretty(&to_json(&ms)),
+    })
 }

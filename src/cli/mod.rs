@@ -9,7 +9,13 @@ pub mod tune;
 pub mod service;
 
 use crate::model::Model;
+use serde::Serialize;
 use std::path::Path;
+
+/// Indented JSON of a response type (plain data: it always serialises).
+pub fn pretty<T: Serialize>(value: &T) -> String {
+    serde_json::to_string_pretty(value).expect("response types serialise")
+}
 
 /// The model a command works on: a directory written by `import-osim`, or the embedded default.
 pub fn load_model(dir: Option<&Path>) -> Result<Model, String> {

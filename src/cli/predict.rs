@@ -1,10 +1,10 @@
 //! `legforce predict --input FILE`: a prediction request (JSON) to its response.
 
-use crate::input::{self, FieldError};
+use crate::input::{parse_json, FieldError};
 use crate::model::Model;
+use crate::tasks::{self, PredictionRequest};
 
 pub fn run(model: &Model, text: &str) -> Result<String, FieldError> {
-    let v = input::parse(text)?;
-    let out = crate::tasks::predict_value(model, &v)?;
-    Ok(serde_json::to_string_pretty(&out).expect("JSON values serialize"))
+    let req: PredictionRequest = parse_json(text)?;
+    Ok(super::pretty(&tasks::predict(model, &req)?))
 }

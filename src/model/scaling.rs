@@ -15,11 +15,17 @@ use serde::{Deserialize, Serialize};
 
 /// Hip-joint-centre to hip-joint-centre, hip to knee centre (at knee_angle 0),
 /// knee to ankle centre; metres.
-#[derive(Copy, Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Copy, Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SegmentLengths {
+    /// 0.0835 to 0.334 m.
+    #[schema(example = 0.167, minimum = 0.0835, maximum = 0.334)]
     pub hip_to_hip_m: f64,
+    /// 0.1979 to 0.7916 m.
+    #[schema(example = 0.3958, minimum = 0.1979, maximum = 0.7916)]
     pub femur_m: f64,
+    /// 0.215 to 0.86 m.
+    #[schema(example = 0.43, minimum = 0.215, maximum = 0.86)]
     pub leg_m: f64,
 }
 

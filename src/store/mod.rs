@@ -35,15 +35,8 @@ impl From<serde_json::Error> for StoreError {
     }
 }
 
-/// Anthropometry of a subject as the prediction request's `subject` takes it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Anthropometry {
-    pub mass_kg: f64,
-    pub stature_cm: f64,
-    pub hip_to_hip_cm: f64,
-    pub femur_cm: f64,
-    pub leg_cm: f64,
-}
+/// Anthropometry of a subject: the prediction request's `subject`, one type and one rule.
+pub use crate::tasks::Anthropometry;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct NewSubject {

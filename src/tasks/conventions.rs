@@ -20,8 +20,12 @@
 //! at the geometric centre of the foot, calcn (0.12, -0.01, 0) m. The left
 //! foot is the mirror image (same X, Y, Mz; the mirror flips only Z terms).
 
+use super::request::{SeedConvention, PEDAL_FORCE_N, PEDAL_TORQUE_NM};
 use crate::geometry::statics::Load;
+use crate::input::{check_range, join, FieldError};
 use crate::model::{BodyId, Model, Side};
+use serde::{Deserialize, Serialize};
+use utoipa::ToSchema;
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 
 /// Seatback angle from the horizontal seat, degrees (study section 3.2.1).
@@ -39,27 +43,82 @@ pub fn pelvis_pose(seatback_deg: f64) -> Isometry3<f64> {
     Isometry3::from_parts(Vector3::zeros().into(), UnitQuaternion::from_axis_angle(&Vector3::z_axis(), pelvis_tilt_deg(seatback_deg).to_radians()))
 }
 
-/// Study included angles (degrees) to model coordinates (degrees), LEG_COORDINATES order.
-#[derive(Copy, Clone, Debug, PartialEq)]
+/// A posture in the study's ("seed") convention, degrees as the study prints
+/// them (Appendix C, Table 4-3): the hip angle between thigh and torso line,
+/// the hip abduction angle, the included knee angle (180 = straight) and the
+/// included ankle angle. Ranges are the model's coordinate ranges mapped
+/// through the relations above (GET /v1/model).
+#[derive(Copy, Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
 pub struct SeedPosture {
+    pub convention: SeedConvention,
+    /// Thigh to torso line, degrees (60 to 300).
+    #[schema(example = 121.5, minimum = 60.0, maximum = 300.0)]
     pub hip_flexion: f64,
+    /// Hip abduction angle, degrees (-30 to 210; 90 = thigh straight ahead).
+    #[schema(example = 94.6, minimum = -30.0, maximum = 210.0)]
     pub hip_abduction: f64,
+    /// Included knee angle, degrees (60 to 190; 180 = straight).
+    #[schema(example = 144.3, minimum = 60.0, maximum = 190.0)]
     pub knee: f64,
+    /// Included shank-foot angle, degrees (0 to 180; 90 = foot square to the shank).
+    #[schema(example = 88.7, minimum = 0.0, maximum = 180.0)]
     pub ankle: f64,
 }
 
+/// Seed angle ranges, degrees: the embedded model's coordinate ranges mapped
+/// through [`SeedPosture::to_model_deg`] (`tests/contract_ranges.rs` checks it).
+pub const SEED_RANGES_DEG: [(&str, (f64, f64)); 4] =
+    [("hip_flexion", (60.0, 300.0)), ("hip_abduction", (-30.0, 210.0)), ("knee", (60.0, 190.0)), ("ankle", (0.0, 180.0))];
+
 impl SeedPosture {
+    pub fn new(hip_flexion: f64, hip_abduction: f64, knee: f64, ankle: f64) -> SeedPosture {
+        SeedPosture { convention: SeedConvention::Seed, hip_flexion, hip_abduction, knee, ankle }
+    }
+
+    /// Study included angles (degrees) to model coordinates (degrees), LEG_COORDINATES order.
     pub fn to_model_deg(&self) -> [f64; 6] {
         [180.0 - self.hip_flexion, 90.0 - self.hip_abduction, 0.0, -(180.0 - self.knee), 90.0 - self.ankle, 0.0]
     }
+
+    /// The seed ranges; the model's own ranges are checked when the posture is mapped.
+    pub fn validate(&self, prefix: &str) -> Result<(), FieldError> {
+        for ((name, range), x) in SEED_RANGES_DEG.iter().zip([self.hip_flexion, self.hip_abduction, self.knee, self.ankle]) {
+            check_range(&join(prefix, name), x, *range, "deg")?;
+        }
+        Ok(())
+    }
 }
 
-/// Footplate loads as the study reports them: what the subject exerts on the plate.
-#[derive(Copy, Clone, Debug, PartialEq)]
+/// Footplate loads as the study reports them (Appendix C): what the subject
+/// exerts on the plate, X forward and Y down, N, and the torque about the
+/// plate's Z axis at the foot centre, N m. Both forces are non-negative in this
+/// convention (a subject pushes the plate; the study measured no pull), the
+/// torque may have either sign. Two-foot bracing values are the plate totals.
+#[derive(Copy, Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
 pub struct Pedal {
+    /// Fore-aft force on the plate, N (0 to 10000).
+    #[serde(rename = "force_x_N")]
+    #[schema(example = 603.1, minimum = 0.0, maximum = 10000.0)]
     pub force_x_n: f64,
+    /// Downward force on the plate, N (0 to 10000).
+    #[serde(rename = "force_y_N")]
+    #[schema(example = 347.6, minimum = 0.0, maximum = 10000.0)]
     pub force_y_n: f64,
+    /// Torque about the plate's Z axis at the foot centre, N m (-2000 to 2000).
+    #[serde(rename = "torque_z_Nm")]
+    #[schema(example = 33.6, minimum = -2000.0, maximum = 2000.0)]
     pub torque_z_nm: f64,
+}
+
+impl Pedal {
+    /// The one pedal rule, for predictions, sessions and tuning alike.
+    pub fn validate(&self, prefix: &str) -> Result<(), FieldError> {
+        check_range(&join(prefix, "force_x_N"), self.force_x_n, PEDAL_FORCE_N, "N")?;
+        check_range(&join(prefix, "force_y_N"), self.force_y_n, PEDAL_FORCE_N, "N")?;
+        check_range(&join(prefix, "torque_z_Nm"), self.torque_z_nm, PEDAL_TORQUE_NM, "N m")
+    }
 }
 
 /// The load on one foot when the foot carries `share` of the pedal totals.

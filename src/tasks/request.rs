@@ -1,34 +1,225 @@
-//! Prediction requests: the task format (braking/bracing with the study's
-//! conventions) and the generic load-case format, both read into one
-//! [`Request`]. Every refusal names the field.
+//! Prediction requests: one Rust type per JSON shape, shared by `legforce
+//! predict` and `POST /v1/predictions`. Each type parses (serde, unknown fields
+//! refused), documents itself (utoipa, the source of `openapi.yaml`) and
+//! validates its ranges (`validate`, the same rule wherever the quantity
+//! enters). What needs the model (coordinate ranges, building the load case)
+//! is [`PredictionRequest::load_case`].
+//!
+//! Two shapes, told apart by their keys: a task request (`task`: the study's
+//! braking or bracing, with `posture` and `pedal` in its conventions) and a
+//! generic load case (`loads` at named body points). Units are in the field
+//! names; angles are degrees with the sign convention the posture names.
 
 use super::conventions::{self, Pedal, SeedPosture, SEATBACK_DEG};
 use super::loadcase::{LegCase, LoadCase, PlateSupport};
-use crate::cli::moment_arms::parse_posture_deg;
 use crate::geometry::statics::Load;
 use crate::geometry::LegPosture;
-use crate::input::{self, join, FieldError};
-use crate::model::{Group, Model, SegmentLengths, Side, LEG_COORDINATES};
+use crate::input::{check_range, join, nested, nested_message, FieldError};
+use crate::model::{Group, Model, SegmentLengths, Side, BASELINE, LEG_COORDINATES, N_COORD};
 use crate::recruit::Criterion;
+use crate::subjects::MODEL_MUSCLES;
+use crate::util::shift10;
 use nalgebra::Vector3;
-use serde_json::{Map, Value};
+use serde::de::Error as _;
+use serde::{Deserialize, Deserializer, Serialize};
+use serde_json::Value;
+use std::collections::{BTreeMap, BTreeSet};
+use utoipa::openapi::schema::{ObjectBuilder, Schema, SchemaType, Type};
+use utoipa::openapi::{RefOr, SchemaFormat, KnownFormat};
+use utoipa::{PartialSchema, ToSchema};
 
-/// The subject as a request gives it (lengths in cm as the study prints them).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Subject {
+pub use crate::study::Task;
+
+// ---------------------------------------------------------------------------
+// Ranges: what `validate` enforces. The schema attributes below repeat them as
+// literals (utoipa takes no constants); `tests/contract_ranges.rs` checks both agree.
+// ---------------------------------------------------------------------------
+
+/// Body mass, kg.
+pub const MASS_KG: (f64, f64) = (20.0, 300.0);
+/// Stature, cm.
+pub const STATURE_CM: (f64, f64) = (100.0, 250.0);
+/// Segment lengths: 0.5 to 2 times the model's baseline.
+pub const SEGMENT_SCALE: (f64, f64) = crate::model::scaling::SCALE_RANGE;
+/// Strength factors: above 0, at most 10.
+pub const FACTOR_MAX: f64 = 10.0;
+/// Pedal forces, N: non-negative in the study's convention (what the subject exerts on the plate).
+pub const PEDAL_FORCE_N: (f64, f64) = (0.0, 10_000.0);
+/// Pedal torque about the plate's Z axis at the foot centre, N m (either sign).
+pub const PEDAL_TORQUE_NM: (f64, f64) = (-2_000.0, 2_000.0);
+/// Seatback angle from the horizontal seat, degrees.
+pub const SEATBACK_RANGE_DEG: (f64, f64) = (60.0, 150.0);
+/// Pelvis tilt of a load case, degrees.
+pub const PELVIS_TILT_DEG: (f64, f64) = (-90.0, 90.0);
+/// Foot centre: within this distance of the calcaneus origin, m.
+pub const FOOT_CENTRE_MAX_M: f64 = 0.3;
+/// A load's point: within this distance of its body's origin, m.
+pub const LOAD_POINT_MAX_M: f64 = 1.0;
+/// A load's force and moment magnitudes, N and N m.
+pub const LOAD_FORCE_MAX_N: f64 = 20_000.0;
+pub const LOAD_MOMENT_MAX_NM: f64 = 5_000.0;
+
+// ---------------------------------------------------------------------------
+// Subject and strength
+// ---------------------------------------------------------------------------
+
+/// A subject's anthropometry, as the model scales to it: body mass, stature and
+/// the three distances between joint centres (the study's Table 3-4), cm. The
+/// segments must lie within 0.5 to 2 times the model's baseline (16.7, 39.58 and 43.0 cm).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Anthropometry {
+    /// Body mass, kg (20 to 300).
+    #[schema(example = 74.4, minimum = 20.0, maximum = 300.0)]
     pub mass_kg: f64,
-    pub stature_cm: Option<f64>,
-    pub segments: SegmentLengths,
+    /// Standing height, cm (100 to 250).
+    #[schema(example = 178.4, minimum = 100.0, maximum = 250.0)]
+    pub stature_cm: f64,
+    /// Hip joint centre to hip joint centre (inter H-point distance), cm (8.35 to 33.4).
+    #[schema(example = 16.7, minimum = 8.35, maximum = 33.4)]
+    pub hip_to_hip_cm: f64,
+    /// Hip joint centre to knee joint centre, cm (19.79 to 79.16).
+    #[schema(example = 42.8, minimum = 19.79, maximum = 79.16)]
+    pub femur_cm: f64,
+    /// Knee joint centre to ankle joint centre, cm (21.5 to 86).
+    #[schema(example = 41.2, minimum = 21.5, maximum = 86.0)]
+    pub leg_cm: f64,
 }
 
-/// Strength scaling of Table A1: group factors (Table 4-1 groups) and per-muscle factors.
-#[derive(Clone, Debug, Default, PartialEq)]
+impl Anthropometry {
+    /// The one rule for a subject, wherever it enters (predictions, subjects, tuning).
+    pub fn validate(&self, prefix: &str) -> Result<(), FieldError> {
+        check_range(&join(prefix, "mass_kg"), self.mass_kg, MASS_KG, "kg")?;
+        check_range(&join(prefix, "stature_cm"), self.stature_cm, STATURE_CM, "cm")?;
+        SegmentsCm { hip_to_hip_cm: self.hip_to_hip_cm, femur_cm: self.femur_cm, leg_cm: self.leg_cm }.validate(prefix)
+    }
+
+    /// The segment lengths in metres.
+    pub fn segments(&self) -> SegmentLengths {
+        SegmentsCm { hip_to_hip_cm: self.hip_to_hip_cm, femur_cm: self.femur_cm, leg_cm: self.leg_cm }.metres()
+    }
+}
+
+/// The three segment lengths between joint centres, cm (the study's Table 3-4),
+/// each 0.5 to 2 times the model's baseline (16.7, 39.58 and 43.0 cm).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SegmentsCm {
+    #[schema(example = 16.7, minimum = 8.35, maximum = 33.4)]
+    pub hip_to_hip_cm: f64,
+    #[schema(example = 42.8, minimum = 19.79, maximum = 79.16)]
+    pub femur_cm: f64,
+    #[schema(example = 41.2, minimum = 21.5, maximum = 86.0)]
+    pub leg_cm: f64,
+}
+
+impl SegmentsCm {
+    pub fn validate(&self, prefix: &str) -> Result<(), FieldError> {
+        for (name, x, base_m) in [
+            ("hip_to_hip_cm", self.hip_to_hip_cm, BASELINE.hip_to_hip_m),
+            ("femur_cm", self.femur_cm, BASELINE.femur_m),
+            ("leg_cm", self.leg_cm, BASELINE.leg_m),
+        ] {
+            let base = shift10(base_m, 2);
+            let range = (SEGMENT_SCALE.0 * base, SEGMENT_SCALE.1 * base);
+            check_range(&join(prefix, name), x, range, "cm").map_err(|e| FieldError::new(e.field, format!("{} (0.5 to 2 times the model's {base} cm)", e.reason)))?;
+        }
+        Ok(())
+    }
+
+    /// In metres, by a decimal shift (16.7 cm is 0.167 m, not 0.16699999999999998).
+    pub fn metres(&self) -> SegmentLengths {
+        SegmentLengths { hip_to_hip_m: shift10(self.hip_to_hip_cm, -2), femur_m: shift10(self.femur_cm, -2), leg_m: shift10(self.leg_cm, -2) }
+    }
+}
+
+/// Strength factors per Table 4-1 group; each multiplies the Table A1 strengths of
+/// its group's muscles. An absent group keeps factor 1. Above 0, at most 10.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct GroupFactors {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(example = 0.6225, exclusive_minimum = 0.0, maximum = 10.0)]
+    pub knee_flexors: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(example = 0.561, exclusive_minimum = 0.0, maximum = 10.0)]
+    pub knee_extensors: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(example = 0.554, exclusive_minimum = 0.0, maximum = 10.0)]
+    pub hip_abductors: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(example = 0.593, exclusive_minimum = 0.0, maximum = 10.0)]
+    pub hip_adductors: Option<f64>,
+}
+
+impl GroupFactors {
+    pub fn get(&self, g: Group) -> Option<f64> {
+        match g {
+            Group::KneeFlexors => self.knee_flexors,
+            Group::KneeExtensors => self.knee_extensors,
+            Group::HipAbductors => self.hip_abductors,
+            Group::HipAdductors => self.hip_adductors,
+        }
+    }
+
+    /// All four groups at the given factors.
+    pub fn all(f: impl Fn(Group) -> f64) -> GroupFactors {
+        GroupFactors {
+            knee_flexors: Some(f(Group::KneeFlexors)),
+            knee_extensors: Some(f(Group::KneeExtensors)),
+            hip_abductors: Some(f(Group::HipAbductors)),
+            hip_adductors: Some(f(Group::HipAdductors)),
+        }
+    }
+}
+
+/// Strength scaling of Table A1: group factors, then per-muscle factors on top.
+/// Absent: Table A1 as printed (every factor 1). Which factors belong with this
+/// model: the ones `legforce tune` or the service's strength tuning gives for the
+/// subject (docs/requests.md); the study's Table 4-2 factors were tuned on AnyBody.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
 pub struct Strength {
-    pub groups: Vec<(Group, f64)>,
-    pub muscles: Vec<(String, f64)>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub groups: Option<GroupFactors>,
+    /// Per muscle (Table A1 name, e.g. `Soleus`): a factor multiplying its group's, above 0, at most 10.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    #[schema(schema_with = muscle_factors_schema)]
+    pub muscles: BTreeMap<String, f64>,
+}
+
+fn check_factor(field: &str, x: f64) -> Result<(), FieldError> {
+    if !(x.is_finite() && x > 0.0 && x <= FACTOR_MAX) {
+        return Err(FieldError::new(field, format!("strength factor {x} must be above 0 and at most {FACTOR_MAX}")));
+    }
+    Ok(())
+}
+
+fn check_muscle(field: &str, name: &str) -> Result<(), FieldError> {
+    if MODEL_MUSCLES.contains(&name) {
+        Ok(())
+    } else {
+        Err(FieldError::new(field, "unknown muscle (expected a Table A1 name, e.g. Soleus; GET /v1/model lists them)"))
+    }
 }
 
 impl Strength {
+    pub fn validate(&self, prefix: &str) -> Result<(), FieldError> {
+        if let Some(g) = &self.groups {
+            for group in Group::ALL {
+                if let Some(x) = g.get(group) {
+                    check_factor(&join(prefix, &format!("groups.{}", group.name())), x)?;
+                }
+            }
+        }
+        for (name, &x) in &self.muscles {
+            let f = join(prefix, &format!("muscles.{name}"));
+            check_muscle(&f, name)?;
+            check_factor(&f, x)?;
+        }
+        Ok(())
+    }
+
     /// Strengths of one leg's 35 muscles, N: Table A1 x group factor x muscle factor.
     pub fn strengths(&self, model: &Model, side: Side) -> Vec<f64> {
         model
@@ -37,398 +228,742 @@ impl Strength {
             .iter()
             .map(|&i| {
                 let m = &model.muscles[i];
-                let g = m.group.and_then(|g| self.groups.iter().find(|(k, _)| *k == g)).map(|(_, f)| *f).unwrap_or(1.0);
-                let f = self.muscles.iter().find(|(n, _)| *n == m.name).map(|(_, f)| *f).unwrap_or(1.0);
-                m.strength_n * g * f
+                let g = m.group.and_then(|g| self.groups.and_then(|f| f.get(g))).unwrap_or(1.0);
+                m.strength_n * g * self.muscles.get(&m.name).copied().unwrap_or(1.0)
             })
             .collect()
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Task {
-    OneFootBraking,
-    TwoFootBracing,
+/// An object keyed by the 35 Table A1 muscle names, each value a `value` schema.
+fn muscle_map_schema(value: RefOr<Schema>, description: &str) -> ObjectBuilder {
+    let names = utoipa::openapi::schema::ObjectBuilder::new()
+        .schema_type(SchemaType::Type(Type::String))
+        .enum_values(Some(MODEL_MUSCLES));
+    ObjectBuilder::new().description(Some(description)).property_names(Some(names)).additional_properties(Some(value))
 }
 
-impl Task {
-    pub fn name(self) -> &'static str {
-        match self {
-            Task::OneFootBraking => "one_foot_braking",
-            Task::TwoFootBracing => "two_foot_bracing",
-        }
+fn muscle_factors_schema() -> ObjectBuilder {
+    let factor = ObjectBuilder::new().schema_type(SchemaType::Type(Type::Number)).format(Some(SchemaFormat::KnownFormat(KnownFormat::Double)));
+    let factor = factor.exclusive_minimum(Some(0.0)).maximum(Some(FACTOR_MAX));
+    muscle_map_schema(RefOr::T(Schema::Object(factor.build())), "Per Table A1 muscle: a strength factor, above 0, at most 10.")
+}
+
+// ---------------------------------------------------------------------------
+// Posture
+// ---------------------------------------------------------------------------
+
+/// The `convention` tag of a posture in the study's angles.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum SeedConvention {
+    #[default]
+    Seed,
+}
+
+/// The `convention` tag of a posture in the model's coordinates.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum ModelConvention {
+    #[default]
+    Model,
+}
+
+/// A leg's six coordinates in OpenSim's convention, degrees: hip flexion positive,
+/// adduction positive, knee_angle negative in flexion (0 straight), ankle_angle
+/// positive in dorsiflexion. Each within the model's range (GET /v1/model).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ModelPosture {
+    #[schema(example = 60.0, minimum = -120.0, maximum = 120.0)]
+    pub hip_flexion: f64,
+    #[schema(example = -5.0, minimum = -120.0, maximum = 120.0)]
+    pub hip_adduction: f64,
+    #[schema(example = 0.0, minimum = -120.0, maximum = 120.0)]
+    pub hip_rotation: f64,
+    #[schema(example = -40.0, minimum = -120.0, maximum = 10.0)]
+    pub knee_angle: f64,
+    #[schema(example = 10.0, minimum = -90.0, maximum = 90.0)]
+    pub ankle_angle: f64,
+    #[schema(example = 0.0, minimum = -90.0, maximum = 90.0)]
+    pub subtalar_angle: f64,
+}
+
+impl ModelPosture {
+    pub fn from_deg(q: [f64; N_COORD]) -> ModelPosture {
+        let [hip_flexion, hip_adduction, hip_rotation, knee_angle, ankle_angle, subtalar_angle] = q;
+        ModelPosture { hip_flexion, hip_adduction, hip_rotation, knee_angle, ankle_angle, subtalar_angle }
     }
-    pub fn parse(s: &str) -> Option<Task> {
-        match s {
-            "one_foot_braking" => Some(Task::OneFootBraking),
-            "two_foot_bracing" => Some(Task::TwoFootBracing),
-            _ => None,
-        }
+    pub fn deg(&self) -> [f64; N_COORD] {
+        [self.hip_flexion, self.hip_adduction, self.hip_rotation, self.knee_angle, self.ankle_angle, self.subtalar_angle]
     }
-    /// Solved legs and each foot's share of the pedal totals.
-    pub fn feet(self) -> &'static [(Side, f64)] {
-        match self {
-            Task::OneFootBraking => &[(Side::Right, 1.0)],
-            Task::TwoFootBracing => &[(Side::Right, 0.5), (Side::Left, 0.5)],
+}
+
+/// Postures in the model's coordinates, per leg: `left` may be left out to
+/// mirror `right` (the same coordinates), and a leg that is solved must have one.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ModelPostures {
+    pub convention: ModelConvention,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub right: Option<ModelPosture>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub left: Option<ModelPosture>,
+}
+
+/// A posture: the study's angles (`"convention":"seed"`, one posture for every
+/// leg solved) or the model's coordinates per leg (`"convention":"model"`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum Posture {
+    Seed(SeedPosture),
+    Model(ModelPostures),
+}
+
+impl<'de> Deserialize<'de> for Posture {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = Value::deserialize(d)?;
+        match v.get("convention").and_then(Value::as_str) {
+            Some("seed") => nested(v).map(Posture::Seed),
+            Some("model") => nested(v).map(Posture::Model),
+            Some(other) => Err(D::Error::custom(nested_message("convention", &format!("unknown convention \"{other}\" (expected seed or model)")))),
+            None if v.is_object() => Err(D::Error::custom(nested_message("convention", "is required (seed: the study's angles; model: OpenSim coordinates)"))),
+            None => Err(D::Error::custom("must be an object with a convention (seed or model)")),
         }
     }
 }
 
-/// A parsed prediction request.
-#[derive(Clone, Debug)]
-pub struct Request {
-    pub subject: Option<Subject>,
-    pub strength: Strength,
-    pub task: Option<Task>,
-    pub case: LoadCase,
-}
-
-const TASK_KEYS: &[&str] = &["subject", "strength", "task", "posture", "pedal", "criterion", "power", "bounds", "supports", "seatback_deg", "gravity", "foot_centre_calcn_m"];
-const GENERIC_KEYS: &[&str] = &["subject", "strength", "posture", "loads", "criterion", "power", "bounds", "supports", "pelvis_tilt_deg", "gravity"];
-
-/// Default supports of braking and bracing: the footplate and seat hold the
-/// leg out of the sagittal plane (hip ab/adduction and rotation).
-pub const TASK_SUPPORTS: [usize; 2] = [1, 2];
-
-/// Parse a request into a load case on the scaled model `model` (see [`parse_subject`]).
-pub fn parse(v: &Value, base: &Model) -> Result<(Request, Model), FieldError> {
-    let o = input::object(v, "(body)")?;
-    let subject = input::optional(o, "subject").map(|s| parse_subject(s, "subject")).transpose()?;
-    let strength = input::optional(o, "strength").map(|s| parse_strength(s, base, "strength")).transpose()?.unwrap_or_default();
-    let model = match &subject {
-        Some(s) => base.scaled(&s.segments, Some(s.mass_kg)).map_err(|e| prefix_error(e.into(), "subject"))?,
-        None => base.clone(),
-    };
-    let criterion = parse_criterion(o)?;
-    let gravity = match input::optional(o, "gravity") {
-        Some(Value::Bool(b)) => *b,
-        Some(_) => return Err(FieldError::new("gravity", "must be true or false")),
-        None => true,
-    };
-    let (task, pelvis, legs) = if let Some(t) = input::optional(o, "task") {
-        input::only_keys(o, TASK_KEYS, "")?;
-        let name = input::string(t, "task")?;
-        let task = Task::parse(name).ok_or_else(|| FieldError::new("task", format!("unknown task \"{name}\" (expected one_foot_braking or two_foot_bracing)")))?;
-        let seatback = input::optional(o, "seatback_deg").map(|s| input::number(s, "seatback_deg")).transpose()?.unwrap_or(SEATBACK_DEG);
-        if !(60.0..=150.0).contains(&seatback) {
-            return Err(FieldError::new("seatback_deg", format!("{seatback} deg is outside 60 to 150 deg")));
-        }
-        let sides: Vec<Side> = task.feet().iter().map(|f| f.0).collect();
-        let postures = parse_posture(input::required(o, "posture", "")?, &model, &sides)?;
-        let pedal = parse_pedal(input::required(o, "pedal", "")?)?;
-        let (supports, cartesian) = parse_task_supports(o)?;
-        let centre = match input::optional(o, "foot_centre_calcn_m") {
-            Some(c) => {
-                let p = vec3(c, "foot_centre_calcn_m")?;
-                if p.norm() > 0.3 {
-                    return Err(FieldError::new("foot_centre_calcn_m", "must be within 0.3 m of the calcaneus origin"));
-                }
-                p
+/// Model coordinates (degrees) of each leg in `sides`, checked against the model's
+/// ranges; errors name the request's own field (a seed angle, or a model coordinate).
+pub(crate) fn leg_postures(posture: &Posture, model: &Model, sides: &[Side], field: &str) -> Result<Vec<LegPosture>, FieldError> {
+    let mut out = Vec::with_capacity(sides.len());
+    for &side in sides {
+        let q = match posture {
+            Posture::Seed(s) => {
+                let q = LegPosture::from_degrees(s.to_model_deg());
+                q.validate(model, side, &format!("{field}.")).map_err(|e| seed_error(FieldError::from(e), field))?;
+                q
             }
-            None => Vector3::from(conventions::FOOT_CENTRE_CALCN_M),
-        };
-        let mut legs = Vec::new();
-        for (&(side, share), posture) in task.feet().iter().zip(postures) {
-            let mut load = conventions::foot_load(&model, side, &pedal, share);
-            // Given for the right foot; the left is its mirror image.
-            load.point_m = if side == Side::Left { Vector3::new(centre.x, centre.y, -centre.z) } else { centre };
-            let mut leg = leg_case(&model, side, posture, vec![load.clone()], supports.clone(), &strength);
-            if cartesian {
-                leg.plate = Some(PlateSupport { body: load.body, point_m: load.point_m });
-            }
-            legs.push(leg);
-        }
-        (Some(task), conventions::pelvis_pose(seatback), legs)
-    } else {
-        input::only_keys(o, GENERIC_KEYS, "")?;
-        let loads_v = input::array(input::required(o, "loads", "")?, "loads")?;
-        let mut loads: Vec<(Side, Load)> = Vec::new();
-        for (i, l) in loads_v.iter().enumerate() {
-            loads.push(parse_load(l, &model, &format!("loads[{i}]"))?);
-        }
-        let posture_v = input::required(o, "posture", "")?;
-        let po = input::object(posture_v, "posture")?;
-        let mut sides: Vec<Side> = Side::BOTH.into_iter().filter(|s| po.contains_key(s.name())).collect();
-        for (s, _) in &loads {
-            if !sides.contains(s) {
-                sides.push(*s);
-            }
-        }
-        sides.sort();
-        let postures = parse_posture(posture_v, &model, &sides)?;
-        let supports = parse_supports(o)?;
-        let tilt = input::optional(o, "pelvis_tilt_deg").map(|t| input::number(t, "pelvis_tilt_deg")).transpose()?.unwrap_or(0.0);
-        if tilt.abs() > 90.0 {
-            return Err(FieldError::new("pelvis_tilt_deg", format!("{tilt} deg is outside -90 to 90 deg")));
-        }
-        let legs = sides
-            .iter()
-            .zip(postures)
-            .map(|(&side, posture)| {
-                let l = loads.iter().filter(|(s, _)| *s == side).map(|(_, l)| l.clone()).collect();
-                leg_case(&model, side, posture, l, supports.clone(), &strength)
-            })
-            .collect();
-        (None, conventions::pelvis_pose(90.0 + tilt), legs)
-    };
-    let mut case = LoadCase { pelvis, gravity, criterion, legs };
-    if let Some(b) = input::optional(o, "bounds") {
-        parse_bounds(b, &model, &mut case)?;
-    }
-    Ok((Request { subject, strength, task, case }, model))
-}
-
-fn prefix_error(e: FieldError, prefix: &str) -> FieldError {
-    // Model errors name "segment_lengths.x" or "mass_kg"; requests say subject.<field>_cm.
-    let field = match e.field.as_str() {
-        "segment_lengths.hip_to_hip_m" => "hip_to_hip_cm",
-        "segment_lengths.femur_m" => "femur_cm",
-        "segment_lengths.leg_m" => "leg_cm",
-        other => other,
-    };
-    FieldError::new(join(prefix, field), e.reason)
-}
-
-fn leg_case(model: &Model, side: Side, posture: LegPosture, loads: Vec<Load>, supports: Vec<usize>, strength: &Strength) -> LegCase {
-    LegCase { side, posture, loads, supports, plate: None, strengths: strength.strengths(model, side), lower: None, upper: None }
-}
-
-/// Task supports: a list of coordinates (default hip_adduction and hip_rotation),
-/// or `"cartesian"`: free footplate reactions at the foot centre instead
-/// (lateral force, moments about the fore-aft and vertical axes).
-fn parse_task_supports(o: &Map<String, Value>) -> Result<(Vec<usize>, bool), FieldError> {
-    match input::optional(o, "supports") {
-        Some(Value::String(s)) if s == "cartesian" => Ok((Vec::new(), true)),
-        Some(Value::String(s)) => Err(FieldError::new("supports", format!("\"{s}\" is not a support model (expected \"cartesian\" or a list of coordinates)"))),
-        _ => Ok((parse_supports(o)?, false)),
-    }
-}
-
-pub fn parse_subject(v: &Value, field: &str) -> Result<Subject, FieldError> {
-    let o = input::object(v, field)?;
-    input::only_keys(o, &["mass_kg", "stature_cm", "hip_to_hip_cm", "femur_cm", "leg_cm"], field)?;
-    let num = |k: &str| input::number(input::required(o, k, field)?, &join(field, k));
-    let mass_kg = num("mass_kg")?;
-    if !(20.0..=300.0).contains(&mass_kg) {
-        return Err(FieldError::new(join(field, "mass_kg"), format!("{mass_kg} kg is outside 20 to 300 kg")));
-    }
-    let stature_cm = input::optional(o, "stature_cm").map(|s| input::number(s, &join(field, "stature_cm"))).transpose()?;
-    if let Some(s) = stature_cm {
-        if !(100.0..=250.0).contains(&s) {
-            return Err(FieldError::new(join(field, "stature_cm"), format!("{s} cm is outside 100 to 250 cm")));
-        }
-    }
-    let segments = SegmentLengths { hip_to_hip_m: num("hip_to_hip_cm")? / 100.0, femur_m: num("femur_cm")? / 100.0, leg_m: num("leg_cm")? / 100.0 };
-    segments.validate("segment_lengths.").map_err(|e| prefix_error(FieldError::from(e), field))?;
-    Ok(Subject { mass_kg, stature_cm, segments })
-}
-
-pub fn parse_strength(v: &Value, model: &Model, field: &str) -> Result<Strength, FieldError> {
-    let o = input::object(v, field)?;
-    input::only_keys(o, &["groups", "muscles"], field)?;
-    let mut s = Strength::default();
-    let factor = |v: &Value, f: &str| -> Result<f64, FieldError> {
-        let x = input::number(v, f)?;
-        if x <= 0.0 || x > 10.0 {
-            return Err(FieldError::new(f, format!("strength factor {x} must be positive and at most 10")));
-        }
-        Ok(x)
-    };
-    if let Some(g) = input::optional(o, "groups") {
-        let gf = join(field, "groups");
-        for (k, v) in input::object(g, &gf)? {
-            let group = Group::parse(k).ok_or_else(|| FieldError::new(join(&gf, k), "unknown group (expected knee_flexors, knee_extensors, hip_abductors, hip_adductors)"))?;
-            s.groups.push((group, factor(v, &join(&gf, k))?));
-        }
-    }
-    if let Some(m) = input::optional(o, "muscles") {
-        let mf = join(field, "muscles");
-        for (k, v) in input::object(m, &mf)? {
-            if !model.muscle_names.contains(k) {
-                return Err(FieldError::new(join(&mf, k), "unknown muscle (expected a Table A1 name, e.g. Soleus)"));
-            }
-            s.muscles.push((k.clone(), factor(v, &join(&mf, k))?));
-        }
-    }
-    Ok(s)
-}
-
-fn parse_criterion(o: &Map<String, Value>) -> Result<Criterion, FieldError> {
-    let name = match input::optional(o, "criterion") {
-        Some(c) => input::string(c, "criterion")?,
-        None => "minmax",
-    };
-    let power = input::optional(o, "power");
-    let c = match name {
-        "minmax" => Criterion::MinMax,
-        "minmax_lexicographic" => Criterion::MinMaxLexicographic,
-        "polynomial" => {
-            let p = power.map(|p| input::number(p, "power")).transpose()?.unwrap_or(2.0);
-            if p != 2.0 && p != 3.0 {
-                return Err(FieldError::new("power", format!("must be 2 or 3, got {p}")));
-            }
-            return Ok(Criterion::Polynomial { power: p as u32 });
-        }
-        other => return Err(FieldError::new("criterion", format!("unknown criterion \"{other}\" (expected minmax, minmax_lexicographic or polynomial)"))),
-    };
-    if power.is_some() {
-        return Err(FieldError::new("power", "only the polynomial criterion takes a power"));
-    }
-    Ok(c)
-}
-
-/// `{"convention":"seed",...}` (one posture for every solved leg) or
-/// `{"convention":"model","right":{...},"left":{...}}` (`left` may mirror `right`).
-fn parse_posture(v: &Value, model: &Model, sides: &[Side]) -> Result<Vec<LegPosture>, FieldError> {
-    let o = input::object(v, "posture")?;
-    let conv = input::string(input::required(o, "convention", "posture")?, "posture.convention")?;
-    let deg_for: Vec<(Side, [f64; 6], String)> = match conv {
-        "seed" => {
-            input::only_keys(o, &["convention", "hip_flexion", "hip_abduction", "knee", "ankle"], "posture")?;
-            let num = |k: &str| input::number(input::required(o, k, "posture")?, &join("posture", k));
-            let seed = SeedPosture { hip_flexion: num("hip_flexion")?, hip_abduction: num("hip_abduction")?, knee: num("knee")?, ankle: num("ankle")? };
-            sides.iter().map(|&s| (s, seed.to_model_deg(), "posture".to_string())).collect()
-        }
-        "model" => {
-            input::only_keys(o, &["convention", "right", "left"], "posture")?;
-            let right = input::optional(o, "right").map(|r| parse_posture_deg(r, "posture.right")).transpose()?;
-            let left = input::optional(o, "left").map(|l| parse_posture_deg(l, "posture.left")).transpose()?;
-            let mut out = Vec::new();
-            for &s in sides {
-                let (q, f) = match (s, right, left) {
-                    (Side::Right, Some(r), _) => (r, "posture.right"),
-                    (Side::Left, _, Some(l)) => (l, "posture.left"),
-                    (Side::Left, Some(r), None) => (r, "posture.right"),
-                    _ => return Err(FieldError::new(format!("posture.{}", s.name()), "is required for the legs solved")),
+            Posture::Model(m) => {
+                let (p, f) = match (side, m.right, m.left) {
+                    (Side::Right, Some(r), _) => (r, "right"),
+                    (Side::Left, _, Some(l)) => (l, "left"),
+                    (Side::Left, Some(r), None) => (r, "right"),
+                    _ => return Err(FieldError::new(format!("{field}.{}", side.name()), "is required for the legs solved")),
                 };
-                out.push((s, q, f.to_string()));
+                let q = LegPosture::from_degrees(p.deg());
+                q.validate(model, side, &format!("{field}.{f}."))?;
+                q
             }
-            out
-        }
-        other => return Err(FieldError::new("posture.convention", format!("unknown convention \"{other}\" (expected seed or model)"))),
-    };
-    let mut out = Vec::new();
-    for (side, deg, field) in deg_for {
-        let q = LegPosture::from_degrees(deg);
-        q.validate(model, side, &format!("{field}.")).map_err(|e| {
-            let mut fe = FieldError::from(e);
-            if conv == "seed" {
-                fe.reason = format!("{} (after mapping the study's angles to the model's {})", fe.reason, fe.field.rsplit('.').next().unwrap_or(""));
-                fe.field = seed_field(&fe.field);
-            }
-            fe
-        })?;
+        };
         out.push(q);
     }
     Ok(out)
 }
 
-/// The seed field a model coordinate comes from.
-fn seed_field(model_field: &str) -> String {
-    let c = model_field.rsplit('.').next().unwrap_or("");
-    let seed = match c {
+/// A model-coordinate range error said of the seed angle it comes from.
+fn seed_error(mut e: FieldError, field: &str) -> FieldError {
+    let coordinate = e.field.rsplit('.').next().unwrap_or("").to_string();
+    let seed = match coordinate.as_str() {
         "hip_flexion" => "hip_flexion",
         "hip_adduction" => "hip_abduction",
         "knee_angle" => "knee",
         "ankle_angle" => "ankle",
         other => other,
     };
-    format!("posture.{seed}")
+    e.reason = format!("{} (after mapping the study's angles to the model's {coordinate})", e.reason);
+    e.field = format!("{field}.{seed}");
+    e
 }
 
-fn parse_pedal(v: &Value) -> Result<Pedal, FieldError> {
-    let o = input::object(v, "pedal")?;
-    input::only_keys(o, &["force_x_N", "force_y_N", "torque_z_Nm"], "pedal")?;
-    let num = |k: &str| input::number(input::required(o, k, "pedal")?, &join("pedal", k));
-    let p = Pedal { force_x_n: num("force_x_N")?, force_y_n: num("force_y_N")?, torque_z_nm: num("torque_z_Nm")? };
-    for (k, x, lim) in [("force_x_N", p.force_x_n, 10_000.0), ("force_y_N", p.force_y_n, 10_000.0), ("torque_z_Nm", p.torque_z_nm, 2_000.0)] {
-        if x.abs() > lim {
-            return Err(FieldError::new(join("pedal", k), format!("|{x}| exceeds {lim}")));
+// ---------------------------------------------------------------------------
+// Criterion, supports, bounds, loads
+// ---------------------------------------------------------------------------
+
+/// The recruitment criterion: min/max (the study's), min/max lexicographic
+/// (min/max repeated on the muscles below the top level), or the sum of
+/// activations to the `power` (2 or 3).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum CriterionName {
+    #[default]
+    Minmax,
+    MinmaxLexicographic,
+    Polynomial,
+}
+
+/// One of the six leg coordinates (OpenSim names, side suffix left off).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Coordinate {
+    HipFlexion,
+    HipAdduction,
+    HipRotation,
+    KneeAngle,
+    AnkleAngle,
+    SubtalarAngle,
+}
+
+impl Coordinate {
+    pub const ALL: [Coordinate; N_COORD] =
+        [Coordinate::HipFlexion, Coordinate::HipAdduction, Coordinate::HipRotation, Coordinate::KneeAngle, Coordinate::AnkleAngle, Coordinate::SubtalarAngle];
+    /// Position in [`LEG_COORDINATES`].
+    pub fn index(self) -> usize {
+        self as usize
+    }
+    pub fn name(self) -> &'static str {
+        LEG_COORDINATES[self.index()]
+    }
+}
+
+/// `"cartesian"`: free footplate reactions at the foot centre (lateral force,
+/// moments about the fore-aft and vertical axes) in place of coordinate supports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum SupportModel {
+    Cartesian,
+}
+
+/// What holds the leg besides the muscles: coordinates held by free reactions
+/// of the seat and footplate (default: hip_adduction and hip_rotation), or the
+/// `"cartesian"` footplate model.
+#[derive(Clone, Debug, PartialEq, Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum TaskSupports {
+    Model(SupportModel),
+    Coordinates(BTreeSet<Coordinate>),
+}
+
+impl<'de> Deserialize<'de> for TaskSupports {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        match Value::deserialize(d)? {
+            Value::String(s) if s == "cartesian" => Ok(TaskSupports::Model(SupportModel::Cartesian)),
+            Value::String(s) => Err(D::Error::custom(format!("\"{s}\" is not a support model (expected \"cartesian\" or a list of coordinates)"))),
+            v @ Value::Array(_) => nested(v).map(TaskSupports::Coordinates),
+            _ => Err(D::Error::custom("must be \"cartesian\" or a list of coordinates")),
         }
     }
-    Ok(p)
 }
 
-fn parse_supports(o: &Map<String, Value>) -> Result<Vec<usize>, FieldError> {
-    match input::optional(o, "supports") {
-        None => Ok(TASK_SUPPORTS.to_vec()),
-        Some(v) => {
-            let list = input::array(v, "supports")?;
-            let mut out = Vec::new();
-            for (i, c) in list.iter().enumerate() {
-                let f = format!("supports[{i}]");
-                let name = input::string(c, &f)?;
-                let k = LEG_COORDINATES.iter().position(|x| *x == name).ok_or_else(|| FieldError::new(&f, format!("unknown coordinate \"{name}\"")))?;
-                if out.contains(&k) {
-                    return Err(FieldError::new(&f, format!("{name} is listed twice")));
+/// Default supports of braking and bracing: the footplate and seat hold the
+/// leg out of the sagittal plane (hip ab/adduction and rotation).
+pub const TASK_SUPPORTS: [usize; 2] = [1, 2];
+
+fn support_indices(s: Option<&BTreeSet<Coordinate>>) -> Vec<usize> {
+    match s {
+        Some(set) => set.iter().map(|c| c.index()).collect(),
+        None => TASK_SUPPORTS.to_vec(),
+    }
+}
+
+/// Activation bounds of one muscle, dimensionless (force over strength).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ActivationBound {
+    /// Lower bound, at least 0 (default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 0.0, maximum = 100.0)]
+    pub lower: Option<f64>,
+    /// Upper bound, at least the lower (default none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 0.0, maximum = 100.0)]
+    pub upper: Option<f64>,
+}
+
+/// Activation bounds per leg, per Table A1 muscle.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Bounds {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(schema_with = bounds_map_schema)]
+    pub right: Option<BTreeMap<String, ActivationBound>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(schema_with = bounds_map_schema)]
+    pub left: Option<BTreeMap<String, ActivationBound>>,
+}
+
+fn bounds_map_schema() -> ObjectBuilder {
+    // Optional per leg: null is accepted as absent, as serde reads it.
+    muscle_map_schema(ActivationBound::schema(), "Per Table A1 muscle: its activation bounds.").schema_type(SchemaType::from_iter([Type::Object, Type::Null]))
+}
+
+/// Bound ranges: what `validate` enforces (activations are force over strength).
+pub const ACTIVATION_BOUND: (f64, f64) = (0.0, 100.0);
+
+impl Bounds {
+    fn sides(&self) -> impl Iterator<Item = (Side, &BTreeMap<String, ActivationBound>)> {
+        [(Side::Right, &self.right), (Side::Left, &self.left)].into_iter().filter_map(|(s, m)| m.as_ref().map(|m| (s, m)))
+    }
+
+    pub fn validate(&self, prefix: &str) -> Result<(), FieldError> {
+        for (side, per) in self.sides() {
+            for (name, b) in per {
+                let f = join(prefix, &format!("{}.{name}", side.name()));
+                check_muscle(&f, name)?;
+                for (k, x) in [("lower", b.lower), ("upper", b.upper)] {
+                    if let Some(x) = x {
+                        check_range(&join(&f, k), x, ACTIVATION_BOUND, "")?;
+                    }
                 }
-                out.push(k);
-            }
-            out.sort_unstable();
-            Ok(out)
-        }
-    }
-}
-
-fn vec3(v: &Value, field: &str) -> Result<Vector3<f64>, FieldError> {
-    let a = input::array(v, field)?;
-    if a.len() != 3 {
-        return Err(FieldError::new(field, format!("must have 3 components, got {}", a.len())));
-    }
-    Ok(Vector3::new(input::number(&a[0], &format!("{field}[0]"))?, input::number(&a[1], &format!("{field}[1]"))?, input::number(&a[2], &format!("{field}[2]"))?))
-}
-
-fn parse_load(v: &Value, model: &Model, field: &str) -> Result<(Side, Load), FieldError> {
-    let o = input::object(v, field)?;
-    input::only_keys(o, &["side", "body", "point_m", "force_N", "moment_Nm"], field)?;
-    let sname = input::string(input::required(o, "side", field)?, &join(field, "side"))?;
-    let side = Side::parse(sname).ok_or_else(|| FieldError::new(join(field, "side"), format!("must be right or left, got \"{sname}\"")))?;
-    let bname = input::string(input::required(o, "body", field)?, &join(field, "body"))?;
-    let body = ["femur", "tibia", "talus", "calcn", "toes"]
-        .iter()
-        .find(|b| **b == bname)
-        .and_then(|b| model.body_id(&format!("{b}{}", side.suffix())))
-        .ok_or_else(|| FieldError::new(join(field, "body"), format!("unknown body \"{bname}\" (expected femur, tibia, talus, calcn or toes)")))?;
-    let point_m = vec3(input::required(o, "point_m", field)?, &join(field, "point_m"))?;
-    if point_m.norm() > 1.0 {
-        return Err(FieldError::new(join(field, "point_m"), "must be within 1 m of the body origin"));
-    }
-    let force_n = input::optional(o, "force_N").map(|f| vec3(f, &join(field, "force_N"))).transpose()?.unwrap_or_else(Vector3::zeros);
-    let moment_nm = input::optional(o, "moment_Nm").map(|m| vec3(m, &join(field, "moment_Nm"))).transpose()?.unwrap_or_else(Vector3::zeros);
-    if force_n.norm() > 20_000.0 || moment_nm.norm() > 5_000.0 {
-        return Err(FieldError::new(field, "load exceeds 20 kN or 5 kN m"));
-    }
-    Ok((side, Load { body, point_m, force_n, moment_nm }))
-}
-
-fn parse_bounds(v: &Value, model: &Model, case: &mut LoadCase) -> Result<(), FieldError> {
-    let o = input::object(v, "bounds")?;
-    for (sname, per) in o {
-        let field = join("bounds", sname);
-        let side = Side::parse(sname).ok_or_else(|| FieldError::new(&field, "must be right or left"))?;
-        let leg = case.legs.iter_mut().find(|l| l.side == side).ok_or_else(|| FieldError::new(&field, "this leg is not solved"))?;
-        let n = model.muscle_names.len();
-        let (mut lower, mut upper) = (vec![0.0; n], vec![f64::INFINITY; n]);
-        for (mname, b) in input::object(per, &field)? {
-            let mf = join(&field, mname);
-            let i = model.muscle_names.iter().position(|m| m == mname).ok_or_else(|| FieldError::new(&mf, "unknown muscle (expected a Table A1 name)"))?;
-            let bo = input::object(b, &mf)?;
-            input::only_keys(bo, &["lower", "upper"], &mf)?;
-            if let Some(l) = input::optional(bo, "lower") {
-                lower[i] = input::number(l, &join(&mf, "lower"))?;
-                if lower[i] < 0.0 {
-                    return Err(FieldError::new(join(&mf, "lower"), "activation bounds must be >= 0"));
+                if let (Some(l), Some(u)) = (b.lower, b.upper) {
+                    if u < l {
+                        return Err(FieldError::new(join(&f, "upper"), format!("upper {u} is below lower {l}")));
+                    }
                 }
             }
-            if let Some(u) = input::optional(bo, "upper") {
-                upper[i] = input::number(u, &join(&mf, "upper"))?;
+        }
+        Ok(())
+    }
+
+    /// Lower and upper activation bounds of each leg in `case` that has any.
+    fn apply(&self, model: &Model, case: &mut LoadCase, prefix: &str) -> Result<(), FieldError> {
+        for (side, per) in self.sides() {
+            let leg = case.legs.iter_mut().find(|l| l.side == side).ok_or_else(|| FieldError::new(join(prefix, side.name()), "this leg is not solved"))?;
+            let n = model.muscle_names.len();
+            let (mut lower, mut upper) = (vec![0.0; n], vec![f64::INFINITY; n]);
+            for (name, b) in per {
+                let i = model.muscle_names.iter().position(|m| m == name).ok_or_else(|| FieldError::new(join(prefix, &format!("{}.{name}", side.name())), "unknown muscle"))?;
+                lower[i] = b.lower.unwrap_or(0.0);
+                upper[i] = b.upper.unwrap_or(f64::INFINITY);
             }
-            if upper[i] < lower[i] {
-                return Err(FieldError::new(join(&mf, "upper"), format!("upper {} is below lower {}", upper[i], lower[i])));
+            leg.lower = Some(lower);
+            leg.upper = Some(upper);
+        }
+        Ok(())
+    }
+}
+
+/// A body of a leg that a load can act on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum LoadBody {
+    Femur,
+    Tibia,
+    Talus,
+    Calcn,
+    Toes,
+}
+
+impl LoadBody {
+    fn name(self) -> &'static str {
+        match self {
+            LoadBody::Femur => "femur",
+            LoadBody::Tibia => "tibia",
+            LoadBody::Talus => "talus",
+            LoadBody::Calcn => "calcn",
+            LoadBody::Toes => "toes",
+        }
+    }
+}
+
+/// An external load on a body of one leg: a force through a point of the body
+/// and a moment, both in the world frame (X forward, Y up, Z to the right), the
+/// point in the body's own frame (OpenSim's), m.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct LoadInput {
+    pub side: Side,
+    pub body: LoadBody,
+    /// Point of application in the body frame, m: within 1 m of the body origin.
+    #[schema(example = json!([0.12, -0.01, 0.0]))]
+    pub point_m: [f64; 3],
+    /// Force, world frame, N (magnitude at most 20 kN). Default zero.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(example = json!([-600.0, 350.0, 0.0]))]
+    pub force_N: Option<[f64; 3]>,
+    /// Moment, world frame, N m (magnitude at most 5 kN m). Default zero.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(example = json!([0.0, 0.0, 30.0]))]
+    pub moment_Nm: Option<[f64; 3]>,
+}
+
+fn check_vec(field: &str, v: &[f64; 3], max: f64, unit: &str, what: &str) -> Result<Vector3<f64>, FieldError> {
+    for (i, x) in v.iter().enumerate() {
+        if !x.is_finite() {
+            return Err(FieldError::new(format!("{field}[{i}]"), "must be a finite number"));
+        }
+    }
+    let v = Vector3::from(*v);
+    if v.norm() > max {
+        return Err(FieldError::new(field, format!("{what} {:.6} {unit} exceeds {max} {unit}", v.norm())));
+    }
+    Ok(v)
+}
+
+impl LoadInput {
+    pub fn validate(&self, prefix: &str) -> Result<(), FieldError> {
+        check_vec(&join(prefix, "point_m"), &self.point_m, LOAD_POINT_MAX_M, "m", "distance from the body origin")?;
+        check_vec(&join(prefix, "force_N"), &self.force_N.unwrap_or_default(), LOAD_FORCE_MAX_N, "N", "magnitude")?;
+        check_vec(&join(prefix, "moment_Nm"), &self.moment_Nm.unwrap_or_default(), LOAD_MOMENT_MAX_NM, "N m", "magnitude")?;
+        Ok(())
+    }
+
+    fn load(&self, model: &Model, field: &str) -> Result<Load, FieldError> {
+        let body = model
+            .body_id(&format!("{}{}", self.body.name(), self.side.suffix()))
+            .ok_or_else(|| FieldError::new(join(field, "body"), format!("the model has no body {}{}", self.body.name(), self.side.suffix())))?;
+        Ok(Load {
+            body,
+            point_m: Vector3::from(self.point_m),
+            force_n: Vector3::from(self.force_N.unwrap_or_default()),
+            moment_nm: Vector3::from(self.moment_Nm.unwrap_or_default()),
+        })
+    }
+}
+
+/// "current" or a profile version number (1, 2, ...).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(untagged)]
+pub enum ProfileSelector {
+    Named(ProfileName),
+    /// A version number, 1 or more.
+    Version(u32),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum ProfileName {
+    /// The subject's newest profile version.
+    Current,
+}
+
+// ---------------------------------------------------------------------------
+// The two request shapes
+// ---------------------------------------------------------------------------
+
+/// The study's braking or bracing task in its conventions: the seed posture,
+/// the footplate loads as Appendix C prints them, the seat at 100 degrees.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TaskRequest {
+    /// The subject the model is scaled to (absent: the unscaled model, 75.2 kg).
+    /// Leave out with `subject_id`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub subject: Option<Anthropometry>,
+    /// Strength factors (absent: Table A1 as printed). Leave out with `subject_id`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub strength: Option<Strength>,
+    /// Service only: a stored subject, whose anthropometry and strength profile
+    /// (`profile`) stand in for `subject` and `strength`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 1)]
+    pub subject_id: Option<i64>,
+    /// With `subject_id`: "current" or a profile version.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile: Option<ProfileSelector>,
+    /// one_foot_braking (right foot) or two_foot_bracing (both feet, the pedal values the plate totals).
+    pub task: Task,
+    pub posture: Posture,
+    pub pedal: Pedal,
+    #[serde(default)]
+    pub criterion: CriterionName,
+    /// With `"criterion":"polynomial"`: 2 (default) or 3.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 2, maximum = 3)]
+    pub power: Option<u8>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bounds: Option<Bounds>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub supports: Option<TaskSupports>,
+    /// Seatback angle from the horizontal seat, degrees (default 100, the study's; 60 to 150).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 60.0, maximum = 150.0)]
+    pub seatback_deg: Option<f64>,
+    /// Whether the leg's weight acts (default true).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gravity: Option<bool>,
+    /// The foot centre where the pedal load acts, in the right calcaneus frame, m
+    /// (default [0.12, -0.01, 0]; the left foot's is its mirror image; within 0.3 m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(example = json!([0.12, -0.01, 0.0]))]
+    pub foot_centre_calcn_m: Option<[f64; 3]>,
+}
+
+/// A generic load case: loads at named body points of either leg, the pelvis
+/// upright (tilted by `pelvis_tilt_deg`), the legs given a posture or a load solved.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct LoadCaseRequest {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub subject: Option<Anthropometry>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub strength: Option<Strength>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 1)]
+    pub subject_id: Option<i64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile: Option<ProfileSelector>,
+    /// The external loads; may be empty (then the legs in `posture` hold their own weight).
+    pub loads: Vec<LoadInput>,
+    /// The legs solved: those in a model posture and those loaded.
+    pub posture: Posture,
+    #[serde(default)]
+    pub criterion: CriterionName,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 2, maximum = 3)]
+    pub power: Option<u8>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bounds: Option<Bounds>,
+    /// Coordinates held by free reactions (default hip_adduction and hip_rotation).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub supports: Option<BTreeSet<Coordinate>>,
+    /// Pelvis tilt about world Z from upright, degrees (default 0; -90 to 90).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = -90.0, maximum = 90.0)]
+    pub pelvis_tilt_deg: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gravity: Option<bool>,
+}
+
+/// A prediction request: a task request (`task`, with `posture` and `pedal`) or a
+/// generic load case (`loads`, with `posture`). Cross-field rules the schema does
+/// not state: `subject_id` goes with `profile` and without `subject` and
+/// `strength` (service only); `power` only with the polynomial criterion; `bounds`
+/// only for legs solved, upper not below lower; a model posture for every leg
+/// solved; a posture within the model's coordinate ranges after mapping; load
+/// points, forces and moments within their magnitudes.
+#[derive(Clone, Debug, PartialEq, Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum PredictionRequest {
+    Task(TaskRequest),
+    LoadCase(LoadCaseRequest),
+}
+
+impl<'de> Deserialize<'de> for PredictionRequest {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = Value::deserialize(d)?;
+        let Some(o) = v.as_object() else { return Err(D::Error::custom("must be a JSON object")) };
+        match (o.contains_key("task"), o.contains_key("loads")) {
+            (true, true) => Err(D::Error::custom(nested_message("loads", "a task request has no loads (give task, posture and pedal; or loads and posture without task)"))),
+            (true, false) => nested(v).map(PredictionRequest::Task),
+            (false, true) => nested(v).map(PredictionRequest::LoadCase),
+            (false, false) => Err(D::Error::custom(nested_message(
+                "task",
+                "is required: a prediction request is a task request (task one_foot_braking or two_foot_bracing, with posture and pedal) or a generic load case (loads, with posture); see docs/requests.md",
+            ))),
+        }
+    }
+}
+
+/// The fields both shapes share.
+pub struct Common<'a> {
+    pub subject: &'a Option<Anthropometry>,
+    pub strength: &'a Option<Strength>,
+    pub subject_id: Option<i64>,
+    pub profile: Option<ProfileSelector>,
+    pub criterion: CriterionName,
+    pub power: Option<u8>,
+    pub bounds: &'a Option<Bounds>,
+    pub gravity: Option<bool>,
+}
+
+impl PredictionRequest {
+    pub fn common(&self) -> Common<'_> {
+        match self {
+            PredictionRequest::Task(t) => Common {
+                subject: &t.subject,
+                strength: &t.strength,
+                subject_id: t.subject_id,
+                profile: t.profile,
+                criterion: t.criterion,
+                power: t.power,
+                bounds: &t.bounds,
+                gravity: t.gravity,
+            },
+            PredictionRequest::LoadCase(l) => Common {
+                subject: &l.subject,
+                strength: &l.strength,
+                subject_id: l.subject_id,
+                profile: l.profile,
+                criterion: l.criterion,
+                power: l.power,
+                bounds: &l.bounds,
+                gravity: l.gravity,
+            },
+        }
+    }
+
+    /// Puts a stored subject and strength in place of `subject_id` and `profile` (the service does this).
+    pub fn substitute(&mut self, subject: Anthropometry, strength: Strength) {
+        macro_rules! set {
+            ($r:expr) => {{
+                $r.subject = Some(subject);
+                $r.strength = Some(strength);
+                $r.subject_id = None;
+                $r.profile = None;
+            }};
+        }
+        match self {
+            PredictionRequest::Task(t) => set!(t),
+            PredictionRequest::LoadCase(l) => set!(l),
+        }
+    }
+
+    pub fn task(&self) -> Option<Task> {
+        match self {
+            PredictionRequest::Task(t) => Some(t.task),
+            PredictionRequest::LoadCase(_) => None,
+        }
+    }
+
+    /// The criterion as the solver takes it.
+    pub fn criterion(&self) -> Criterion {
+        let c = self.common();
+        match c.criterion {
+            CriterionName::Minmax => Criterion::MinMax,
+            CriterionName::MinmaxLexicographic => Criterion::MinMaxLexicographic,
+            CriterionName::Polynomial => Criterion::Polynomial { power: u32::from(c.power.unwrap_or(2)) },
+        }
+    }
+
+    /// Everything that can be checked without the model. The cross-field rules
+    /// are listed on [`PredictionRequest`].
+    pub fn validate(&self) -> Result<(), FieldError> {
+        let c = self.common();
+        if let Some(s) = c.subject {
+            s.validate("subject")?;
+        }
+        if let Some(s) = c.strength {
+            s.validate("strength")?;
+        }
+        match (c.subject_id, c.profile) {
+            (Some(id), _) if id < 1 => return Err(FieldError::new("subject_id", "must be a positive integer")),
+            (Some(_), None) => return Err(FieldError::new("profile", "is required with subject_id (\"current\" or a version number)")),
+            (None, Some(_)) => return Err(FieldError::new("profile", "is only meaningful with subject_id")),
+            (Some(_), Some(p)) => {
+                if let ProfileSelector::Version(0) = p {
+                    return Err(FieldError::new("profile", "must be \"current\" or a version number of 1 or more"));
+                }
+                for (k, present) in [("subject", c.subject.is_some()), ("strength", c.strength.is_some())] {
+                    if present {
+                        return Err(FieldError::new(k, "give either subject_id with profile, or subject and strength inline"));
+                    }
+                }
+            }
+            (None, None) => {}
+        }
+        match (c.criterion, c.power) {
+            (CriterionName::Polynomial, Some(p)) if p != 2 && p != 3 => return Err(FieldError::new("power", format!("must be 2 or 3, got {p}"))),
+            (CriterionName::Minmax | CriterionName::MinmaxLexicographic, Some(_)) => {
+                return Err(FieldError::new("power", "only the polynomial criterion takes a power"))
+            }
+            _ => {}
+        }
+        if let Some(b) = c.bounds {
+            b.validate("bounds")?;
+        }
+        match self {
+            PredictionRequest::Task(t) => {
+                t.pedal.validate("pedal")?;
+                if let Posture::Seed(s) = &t.posture {
+                    s.validate("posture")?;
+                }
+                if let Some(x) = t.seatback_deg {
+                    check_range("seatback_deg", x, SEATBACK_RANGE_DEG, "deg")?;
+                }
+                if let Some(p) = &t.foot_centre_calcn_m {
+                    check_vec("foot_centre_calcn_m", p, FOOT_CENTRE_MAX_M, "m", "distance from the calcaneus origin")?;
+                }
+            }
+            PredictionRequest::LoadCase(l) => {
+                for (i, load) in l.loads.iter().enumerate() {
+                    load.validate(&format!("loads[{i}]"))?;
+                }
+                if let Some(x) = l.pelvis_tilt_deg {
+                    check_range("pelvis_tilt_deg", x, PELVIS_TILT_DEG, "deg")?;
+                }
             }
         }
-        leg.lower = Some(lower);
-        leg.upper = Some(upper);
+        Ok(())
     }
-    Ok(())
+
+    /// The load case on the model scaled to the subject (and that model). Does not
+    /// repeat [`PredictionRequest::validate`]: callers at the boundary run it first;
+    /// studies that need loads outside the study's rules (the report's sign flips) skip it.
+    pub fn load_case(&self, base: &Model) -> Result<(Model, LoadCase), FieldError> {
+        let c = self.common();
+        if c.subject_id.is_some() {
+            return Err(FieldError::new("subject_id", "names a stored subject, which only the service resolves (legforce serve); give subject and strength inline"));
+        }
+        let model = match c.subject {
+            Some(s) => base.scaled(&s.segments(), Some(s.mass_kg)).map_err(|e| FieldError::new("subject", FieldError::from(e).to_string()))?,
+            None => base.clone(),
+        };
+        let strength = c.strength.clone().unwrap_or_default();
+        let leg_case = |side: Side, posture: LegPosture, loads: Vec<Load>, supports: Vec<usize>| LegCase {
+            side,
+            posture,
+            loads,
+            supports,
+            plate: None,
+            strengths: strength.strengths(&model, side),
+            lower: None,
+            upper: None,
+        };
+        let (pelvis, legs) = match self {
+            PredictionRequest::Task(t) => {
+                let sides: Vec<Side> = feet(t.task).iter().map(|f| f.0).collect();
+                let postures = leg_postures(&t.posture, &model, &sides, "posture")?;
+                let (supports, cartesian) = match &t.supports {
+                    Some(TaskSupports::Model(SupportModel::Cartesian)) => (Vec::new(), true),
+                    Some(TaskSupports::Coordinates(set)) => (support_indices(Some(set)), false),
+                    None => (TASK_SUPPORTS.to_vec(), false),
+                };
+                let centre = Vector3::from(t.foot_centre_calcn_m.unwrap_or(conventions::FOOT_CENTRE_CALCN_M));
+                let mut legs = Vec::new();
+                for (&(side, share), posture) in feet(t.task).iter().zip(postures) {
+                    let mut load = conventions::foot_load(&model, side, &t.pedal, share);
+                    // Given for the right foot; the left is its mirror image.
+                    load.point_m = if side == Side::Left { Vector3::new(centre.x, centre.y, -centre.z) } else { centre };
+                    let mut leg = leg_case(side, posture, vec![load.clone()], supports.clone());
+                    if cartesian {
+                        leg.plate = Some(PlateSupport { body: load.body, point_m: load.point_m });
+                    }
+                    legs.push(leg);
+                }
+                (conventions::pelvis_pose(t.seatback_deg.unwrap_or(SEATBACK_DEG)), legs)
+            }
+            PredictionRequest::LoadCase(l) => {
+                let mut loads = Vec::with_capacity(l.loads.len());
+                for (i, load) in l.loads.iter().enumerate() {
+                    loads.push((load.side, load.load(&model, &format!("loads[{i}]"))?));
+                }
+                let mut sides: Vec<Side> = match &l.posture {
+                    Posture::Model(m) => [(Side::Right, m.right), (Side::Left, m.left)].into_iter().filter(|(_, p)| p.is_some()).map(|(s, _)| s).collect(),
+                    Posture::Seed(_) => Vec::new(),
+                };
+                for (s, _) in &loads {
+                    if !sides.contains(s) {
+                        sides.push(*s);
+                    }
+                }
+                sides.sort();
+                let postures = leg_postures(&l.posture, &model, &sides, "posture")?;
+                let supports = support_indices(l.supports.as_ref());
+                let legs = sides
+                    .iter()
+                    .zip(postures)
+                    .map(|(&side, posture)| {
+                        let on_leg = loads.iter().filter(|(s, _)| *s == side).map(|(_, l)| l.clone()).collect();
+                        leg_case(side, posture, on_leg, supports.clone())
+                    })
+                    .collect();
+                (conventions::pelvis_pose(90.0 + l.pelvis_tilt_deg.unwrap_or(0.0)), legs)
+            }
+        };
+        let mut case = LoadCase { pelvis, gravity: c.gravity.unwrap_or(true), criterion: self.criterion(), legs };
+        if let Some(b) = c.bounds {
+            b.apply(&model, &mut case, "bounds")?;
+        }
+        Ok((model, case))
+    }
+}
+
+/// Solved legs of a task and each foot's share of the pedal totals.
+pub fn feet(task: Task) -> &'static [(Side, f64)] {
+    match task {
+        Task::OneFootBraking => &[(Side::Right, 1.0)],
+        Task::TwoFootBracing => &[(Side::Right, 0.5), (Side::Left, 0.5)],
+    }
 }

@@ -6,43 +6,43 @@
 //! subject gives the rest: anthropometry, segments, and the pedal loads and
 //! postures of braking/bracing conditions (not in the EMG recordings).
 
-use crate::input::{self, FieldError};
-use serde_json::{json, Map, Value};
+use super::{EmgMaxEntry, MvcForcesGiven, TuningRequest, TUNING_CHANNELS};
+use crate::emg::ProcessedSession;
+use crate::study::{MvcTest, TestName};
+use std::collections::BTreeMap;
 
-
-/// `subject`: a subjects/ file shape (anthropometry, segments, optional
-/// conditions); `session`: the processed session JSON. Returns tune_value's input.
-pub fn tuning_input(subject: &Value, session: &Value) -> Result<Value, FieldError> {
-    let s = input::object(subject, "subject")?;
-    let trials = input::array(input::required(input::object(session, "session")?, "trials", "session")?, "session.trials")?;
-    let mut forces = Map::new();
-    let mut conditions: Vec<Value> = s.get("conditions").and_then(|c| c.as_array()).cloned().unwrap_or_default();
-    for (i, t) in trials.iter().enumerate() {
-        let field = format!("session.trials[{i}]");
-        let test = input::string(input::required(input::object(t, &field)?, "test", &field)?, &format!("{field}.test"))?;
-        let f = input::number(&t["force_N"], &format!("{field}.force_N"))?;
-        if crate::study::MvcTest::ALL.iter().any(|m| m.as_str() == test) {
-            forces.insert(test.to_string(), json!(f));
-        } else if let Some(c) = conditions.iter_mut().find(|c| c["test"] == test) {
-            // The recorded activations of the braking trial replace the subject's.
-            c["emg"] = t["activation"].clone();
+/// `subject`'s tuning input with the session's MVC forces, channel maxima and
+/// braking-trial activations in place of its own.
+pub fn tuning_input(subject: &TuningRequest, session: &ProcessedSession) -> TuningRequest {
+    let mut out = subject.clone();
+    let mut forces = MvcForcesGiven::default();
+    for t in &session.trials {
+        match t.test {
+            TestName::Mvc(m) => {
+                let slot = match m {
+                    MvcTest::KneeExtension => &mut forces.knee_extension,
+                    MvcTest::KneeFlexion => &mut forces.knee_flexion,
+                    MvcTest::HipExtension => &mut forces.hip_extension,
+                    MvcTest::HipFlexion => &mut forces.hip_flexion,
+                    MvcTest::HipAbduction => &mut forces.hip_abduction,
+                    MvcTest::HipAdduction => &mut forces.hip_adduction,
+                };
+                *slot = Some(t.force_n);
+            }
+            TestName::Condition(_) => {
+                if let Some(c) = out.conditions.iter_mut().find(|c| c.test == t.test.as_str()) {
+                    // The recorded activations of the braking trial replace the subject's.
+                    c.emg = Some(t.activation.iter().map(|(m, &a)| (m.as_str().to_string(), a)).collect());
+                }
+            }
         }
     }
-    let cmax = input::object(input::required(input::object(session, "session")?, "channel_max", "session")?, "session.channel_max")?;
-    let mut emg_max = Map::new();
-    for ch in ["RF", "VL", "VM", "AL", "BFLH", "BFSH", "GMED", "GMAX"] {
-        if let Some(m) = cmax.get(ch) {
-            emg_max.insert(ch.to_string(), json!({"test": m["test"], "activation": m["activation"]}));
-        }
-    }
-    let mut out = json!({
-        "anthropometry": s.get("anthropometry").cloned().unwrap_or(Value::Null),
-        "segments": s.get("segments").cloned().unwrap_or(Value::Null),
-        "mvc_forces_N": forces,
-        "emg_max": emg_max,
-    });
-    if !conditions.is_empty() {
-        out["conditions"] = Value::Array(conditions);
-    }
-    Ok(out)
+    out.mvc_forces_N = forces;
+    out.emg_max = session
+        .channel_max
+        .iter()
+        .filter(|(m, _)| TUNING_CHANNELS.contains(&m.as_str()))
+        .map(|(m, c)| (m.as_str().to_string(), EmgMaxEntry { test: Some(c.test.as_str().to_string()), trial: None, activation: Some(c.activation) }))
+        .collect::<BTreeMap<_, _>>();
+    out
 }

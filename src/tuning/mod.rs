@@ -41,15 +41,19 @@ pub mod report;
 
 use crate::geometry::Workspace;
 use crate::input::{self, join, FieldError};
+use crate::tasks::request::{Anthropometry, SegmentsCm};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use utoipa::ToSchema;
 use crate::model::{Group, Model, SegmentLengths, Side};
 use crate::recruit::RecruitSettings;
 use crate::subjects::{Condition, MvcTest, TestName};
 use crate::tasks::channels::{channel_activation, channel_muscles};
 use crate::tasks::conventions::{Pedal, SeedPosture};
-use crate::tasks::request::{parse_subject, Strength};
+use crate::tasks::request::{PredictionRequest, Posture, Strength, TaskRequest};
 use crate::tasks::{self, Solution};
 use mvc::BeltPositions;
-use serde_json::{json, Map, Value};
+use serde_json::Value;
 
 /// The eight channels of Appendix D, in its row order.
 pub const TUNING_CHANNELS: [&str; 8] = crate::study::Channel::APPENDIX_D_NAMES;
@@ -195,10 +199,10 @@ fn simulate(scaled: &Model, base: &Model, input: &TuningInput, test: TestName, w
         TestName::Condition(c) => {
             let ci = input.conditions.iter().find(|x| x.condition == c).ok_or_else(|| format!("the trial {c} is not among the subject's conditions"))?;
             let req = braking_request(input, ci);
-            let (r, model) = tasks::request::parse(&req, base).map_err(|e| format!("conditions[{c}]: {e}"))?;
+            let (model, case) = req.load_case(base).map_err(|e| format!("conditions[{c}]: {e}"))?;
             let mut ws2 = Workspace::new(&model);
-            let demand_nm = mvc::demand(&model, &mut ws2, &r.case, 0);
-            let solution = tasks::solve(&model, &r.case, &mut ws2, &settings).map_err(|e| e.to_string())?;
+            let demand_nm = mvc::demand(&model, &mut ws2, &case, 0);
+            let solution = tasks::solve(&model, &case, &mut ws2, &settings).map_err(|e| e.to_string())?;
             let beta = solution.legs[0].recruitment.max_activation;
             Ok(Simulated { solution, model, summary: TrialResult { trial: test.to_string(), beta, demand_nm, belt_force_n: None } })
         }
@@ -206,16 +210,29 @@ fn simulate(scaled: &Model, base: &Model, input: &TuningInput, test: TestName, w
 }
 
 /// The prediction request of a braking/bracing trial: the subject, the condition's seed posture and pedal, baseline strength.
-pub fn braking_request(input: &TuningInput, c: &ConditionInput) -> Value {
+pub fn braking_request(input: &TuningInput, c: &ConditionInput) -> PredictionRequest {
     let s = &input.segments;
-    json!({
-        "subject": {"mass_kg": input.mass_kg, "stature_cm": input.stature_cm,
-                    "hip_to_hip_cm": s.hip_to_hip_m * 100.0, "femur_cm": s.femur_m * 100.0, "leg_cm": s.leg_m * 100.0},
-        "task": c.condition.task.as_str(),
-        "posture": {"convention": "seed", "hip_flexion": c.posture.hip_flexion, "hip_abduction": c.posture.hip_abduction,
-                    "knee": c.posture.knee, "ankle": c.posture.ankle},
-        "pedal": {"force_x_N": c.pedal.force_x_n, "force_y_N": c.pedal.force_y_n, "torque_z_Nm": c.pedal.torque_z_nm},
-        "criterion": "minmax",
+    PredictionRequest::Task(TaskRequest {
+        subject: Some(Anthropometry {
+            mass_kg: input.mass_kg,
+            stature_cm: input.stature_cm,
+            hip_to_hip_cm: crate::util::shift10(s.hip_to_hip_m, 2),
+            femur_cm: crate::util::shift10(s.femur_m, 2),
+            leg_cm: crate::util::shift10(s.leg_m, 2),
+        }),
+        strength: None,
+        subject_id: None,
+        profile: None,
+        task: c.condition.task,
+        posture: Posture::Seed(c.posture),
+        pedal: c.pedal,
+        criterion: Default::default(),
+        power: None,
+        bounds: None,
+        supports: None,
+        seatback_deg: None,
+        gravity: None,
+        foot_centre_calcn_m: None,
     })
 }
 
@@ -333,32 +350,84 @@ pub fn tune(base: &Model, input: &TuningInput) -> Result<TuningResult, FieldErro
     Ok(TuningResult { channels, group_factors, trials, warnings })
 }
 
+/// The four strength factors a tuning gives, per Table 4-1 group: each multiplies the group's Table A1 strengths.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct TunedGroupFactors {
+    pub knee_flexors: f64,
+    pub knee_extensors: f64,
+    pub hip_abductors: f64,
+    pub hip_adductors: f64,
+}
+
+/// One EMG channel's comparison in the tuning.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct TuningChannel {
+    #[schema(example = "RF")]
+    pub channel: String,
+    /// The test simulated (the channel's emg_max trial).
+    #[schema(example = "knee_extension")]
+    pub trial: String,
+    pub measured_activation: f64,
+    pub model_activation: f64,
+    /// model_activation / measured_activation.
+    pub ratio: f64,
+    /// Table 4-1 group the channel tunes.
+    pub group: Group,
+    /// The trial's min/max level (largest activation), dimensionless; may exceed 1.
+    pub beta: f64,
+    /// Whether the channel's muscle sits at the min/max level (within 1e-4 relative of beta).
+    pub at_max_level: bool,
+    /// Whether the ratio enters the group factor (false: the muscle is idle in its trial).
+    pub used: bool,
+    /// Activation of each model muscle behind the channel, dimensionless.
+    pub muscle_activations: BTreeMap<String, f64>,
+    /// The study's own label of the trial (Appendix D), when given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trial_label: Option<String>,
+}
+
+/// A tuning's answer: what `legforce tune` prints and the service stores with a profile.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[schema(as = TuningResult)]
+pub struct TuningReport {
+    pub channels: Vec<TuningChannel>,
+    pub group_factors: TunedGroupFactors,
+    pub warnings: Vec<String>,
+}
+
+impl TuningReport {
+    pub fn new(r: &TuningResult) -> TuningReport {
+        let channels = r
+            .channels
+            .iter()
+            .map(|c| TuningChannel {
+                channel: c.channel.to_string(),
+                trial: c.trial.clone(),
+                measured_activation: c.measured_activation,
+                model_activation: c.model_activation,
+                ratio: c.ratio,
+                group: c.group,
+                beta: c.beta,
+                at_max_level: c.at_max_level,
+                used: c.used,
+                muscle_activations: c.muscles.iter().cloned().collect(),
+                trial_label: c.trial_label.clone(),
+            })
+            .collect();
+        let f = |g| r.factor(g);
+        let group_factors = TunedGroupFactors {
+            knee_flexors: f(Group::KneeFlexors),
+            knee_extensors: f(Group::KneeExtensors),
+            hip_abductors: f(Group::HipAbductors),
+            hip_adductors: f(Group::HipAdductors),
+        };
+        TuningReport { channels, group_factors, warnings: r.warnings.clone() }
+    }
+}
+
 /// The result as the CLI and the service print it.
 pub fn to_json(r: &TuningResult) -> Value {
-    let channels: Vec<Value> = r
-        .channels
-        .iter()
-        .map(|c| {
-            let mut o = json!({
-                "channel": c.channel,
-                "trial": c.trial,
-                "measured_activation": c.measured_activation,
-                "model_activation": c.model_activation,
-                "ratio": c.ratio,
-                "group": c.group.name(),
-                "beta": c.beta,
-                "at_max_level": c.at_max_level,
-                "used": c.used,
-                "muscle_activations": Value::Object(c.muscles.iter().map(|(n, a)| (n.clone(), json!(a))).collect()),
-            });
-            if let Some(l) = &c.trial_label {
-                o["trial_label"] = json!(l);
-            }
-            o
-        })
-        .collect();
-    let groups: Map<String, Value> = r.group_factors.iter().map(|g| (g.group.name().to_string(), json!(g.factor))).collect();
-    json!({"channels": channels, "group_factors": groups, "warnings": r.warnings})
+    serde_json::to_value(TuningReport::new(r)).expect("a tuning report serialises")
 }
 
 /// Tuning input (a subjects/ file's shape) to `{"channels":[...],"group_factors":{...},"warnings":[...]}`.
@@ -367,134 +436,197 @@ pub fn tune_value(model: &Model, input: &Value) -> Result<Value, FieldError> {
     Ok(to_json(&tune(model, &parsed)?))
 }
 
-const TOP_KEYS: &[&str] = &["id", "source", "anthropometry", "segments", "mvc_forces_N", "conditions", "emg_max", "study", "tuning"];
-const ANTHRO_KEYS: &[&str] = &["age_yr", "stature_cm", "mass_kg", "knee_height_cm", "buttock_knee_length_cm", "hip_breadth_cm"];
-const CONDITION_KEYS: &[&str] = &["test", "task", "level", "knee_target_deg", "pedal", "posture", "emg", "source"];
+/// Tuning input: the shape of a `subjects/subjectNN.json` file (subjects/README.md),
+/// so a study subject file tunes as it is. `id`, `source`, `study`, the study's
+/// extra anthropometry and each condition's `task`, `level`, `knee_target_deg`,
+/// `emg` and `source` are accepted and not used.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct TuningRequest {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub id: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<String>,
+    /// The study's own results for the subject (a subjects/ file carries them; not used).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub study: Option<BTreeMap<String, Value>>,
+    pub anthropometry: TuningAnthropometry,
+    pub segments: SegmentsCm,
+    /// Peak force of each MVC test, N (0 to 10000); a test left out cannot tune its channels.
+    pub mvc_forces_N: MvcForcesGiven,
+    /// The braking/bracing conditions a channel's maximum may have come from.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub conditions: Vec<TuningCondition>,
+    /// Per EMG channel (the eight of Appendix D: RF, VL, VM, AL, BFLH, BFSH, GMED, GMAX):
+    /// the trial that held its maximum EMG and the activation measured there.
+    /// A bad or missing entry leaves its channel untuned with a warning.
+    pub emg_max: BTreeMap<String, EmgMaxEntry>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tuning: Option<TuningOptions>,
+}
 
-/// Read a subjects/ file's JSON (id, source, study, conditions[].emg and anthropometry other than
-/// mass_kg and stature_cm optional) plus an optional `tuning` object
-/// `{"tibia_belt_fraction": 0.9, "femur_belt_fraction": 0.9}`.
+/// The subject's body: mass and stature as [`Anthropometry`] takes them (the same
+/// rule), plus the study's other measures (Table 3-1), accepted and not used.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TuningAnthropometry {
+    #[schema(example = 73.3, minimum = 20.0, maximum = 300.0)]
+    pub mass_kg: f64,
+    #[schema(example = 178.2, minimum = 100.0, maximum = 250.0)]
+    pub stature_cm: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub age_yr: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub knee_height_cm: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub buttock_knee_length_cm: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hip_breadth_cm: Option<f64>,
+}
+
+/// MVC peak forces, N, each optional.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct MvcForcesGiven {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 0.0, maximum = 10000.0)]
+    pub knee_extension: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 0.0, maximum = 10000.0)]
+    pub knee_flexion: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 0.0, maximum = 10000.0)]
+    pub hip_extension: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 0.0, maximum = 10000.0)]
+    pub hip_flexion: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 0.0, maximum = 10000.0)]
+    pub hip_abduction: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 0.0, maximum = 10000.0)]
+    pub hip_adduction: Option<f64>,
+}
+
+impl MvcForcesGiven {
+    /// In `MvcTest::ALL` order.
+    fn values(&self) -> [Option<f64>; 6] {
+        [self.knee_extension, self.knee_flexion, self.hip_extension, self.hip_flexion, self.hip_abduction, self.hip_adduction]
+    }
+}
+
+impl From<&crate::subjects::MvcForces> for MvcForcesGiven {
+    fn from(m: &crate::subjects::MvcForces) -> Self {
+        MvcForcesGiven {
+            knee_extension: Some(m.knee_extension),
+            knee_flexion: Some(m.knee_flexion),
+            hip_extension: Some(m.hip_extension),
+            hip_flexion: Some(m.hip_flexion),
+            hip_abduction: Some(m.hip_abduction),
+            hip_adduction: Some(m.hip_adduction),
+        }
+    }
+}
+
+/// One braking/bracing condition of the subject: what its simulation needs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TuningCondition {
+    /// A condition name, `{one_foot_braking,two_foot_bracing}_{max,half}_{120,105,90}`.
+    #[schema(example = "one_foot_braking_max_90", pattern = "^(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90)$")]
+    pub test: String,
+    pub pedal: Pedal,
+    pub posture: SeedPosture,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub task: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub level: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub knee_target_deg: Option<f64>,
+    /// Measured activation per EMG channel (not used by the tuning).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub emg: Option<BTreeMap<String, f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<String>,
+}
+
+/// A channel's maximum: the trial (a test name, or the Appendix D label) and the activation.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EmgMaxEntry {
+    /// Test name, e.g. knee_extension or one_foot_braking_max_90; takes precedence over `trial`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(example = "knee_extension")]
+    pub test: Option<String>,
+    /// Appendix D's "Trial" label, e.g. "knee 90 Max. (one-foot)".
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trial: Option<String>,
+    /// Measured activation there, above 0 and at most 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(exclusive_minimum = 0.0, maximum = 1.0)]
+    pub activation: Option<f64>,
+}
+
+/// Where the MVC rig's belts sit, as fractions of the segment from its proximal joint (default 0.9).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TuningOptions {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 0.3, maximum = 1.0)]
+    pub tibia_belt_fraction: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 0.3, maximum = 1.0)]
+    pub femur_belt_fraction: Option<f64>,
+}
+
+impl TuningRequest {
+    /// The checked input: the subject's rule of [`Anthropometry::validate`] (fields named as
+    /// this shape names them), MVC forces, each condition's pedal and posture, the belts.
+    pub fn checked(&self) -> Result<TuningInput, FieldError> {
+        let a = Anthropometry {
+            mass_kg: self.anthropometry.mass_kg,
+            stature_cm: self.anthropometry.stature_cm,
+            hip_to_hip_cm: self.segments.hip_to_hip_cm,
+            femur_cm: self.segments.femur_cm,
+            leg_cm: self.segments.leg_cm,
+        };
+        a.validate("").map_err(|e| {
+            let part = if e.field.ends_with("_kg") || e.field == "stature_cm" { "anthropometry" } else { "segments" };
+            FieldError::new(join(part, &e.field), e.reason)
+        })?;
+        let mvc_forces_n = self.mvc_forces_N.values();
+        for (t, f) in MvcTest::ALL.iter().zip(mvc_forces_n) {
+            if let Some(f) = f {
+                input::check_range(&join("mvc_forces_N", t.as_str()), f, crate::subjects::MVC_FORCE_N, "N")?;
+            }
+        }
+        let mut conditions = Vec::with_capacity(self.conditions.len());
+        for (i, c) in self.conditions.iter().enumerate() {
+            let field = format!("conditions[{i}]");
+            let condition: Condition = c.test.parse().map_err(|e: String| FieldError::new(join(&field, "test"), e))?;
+            c.pedal.validate(&join(&field, "pedal"))?;
+            c.posture.validate(&join(&field, "posture"))?;
+            conditions.push(ConditionInput { condition, pedal: c.pedal, posture: c.posture });
+        }
+        let channels = self
+            .emg_max
+            .iter()
+            .map(|(ch, e)| ChannelInput { channel: ch.clone(), trial_label: e.trial.clone(), test: e.test.clone(), activation: e.activation, problem: None })
+            .collect();
+        let mut belts = BeltPositions::default();
+        let t = self.tuning.unwrap_or_default();
+        for (k, given, slot) in [("tibia_belt_fraction", t.tibia_belt_fraction, &mut belts.tibia), ("femur_belt_fraction", t.femur_belt_fraction, &mut belts.femur)] {
+            if let Some(x) = given {
+                input::check_range(&join("tuning", k), x, mvc::BELT_FRACTION_RANGE, "(fraction of the segment from its proximal joint)")?;
+                *slot = x;
+            }
+        }
+        Ok(TuningInput { id: self.id.clone(), mass_kg: a.mass_kg, stature_cm: a.stature_cm, segments: a.segments(), mvc_forces_n, conditions, channels, belts })
+    }
+}
+
+/// Read a tuning input (a subjects/ file's JSON, see [`TuningRequest`]) and check it.
 pub fn parse_input(v: &Value) -> Result<TuningInput, FieldError> {
-    let o = input::object(v, "(body)")?;
-    input::only_keys(o, TOP_KEYS, "")?;
-    let id = input::optional(o, "id").map(|x| input::string(x, "id").map(str::to_string)).transpose()?;
-    if let Some(s) = input::optional(o, "source") {
-        input::string(s, "source")?;
-    }
-    if let Some(s) = input::optional(o, "study") {
-        input::object(s, "study")?;
-    }
-    let an = input::object(input::required(o, "anthropometry", "")?, "anthropometry")?;
-    input::only_keys(an, ANTHRO_KEYS, "anthropometry")?;
-    let seg = input::object(input::required(o, "segments", "")?, "segments")?;
-    input::only_keys(seg, &["hip_to_hip_cm", "femur_cm", "leg_cm"], "segments")?;
-    // The request reader checks ranges; its fields are renamed back to this file's.
-    let mut subj = Map::new();
-    for k in ["mass_kg", "stature_cm"] {
-        subj.insert(k.into(), input::required(an, k, "anthropometry")?.clone());
-    }
-    for k in ["hip_to_hip_cm", "femur_cm", "leg_cm"] {
-        subj.insert(k.into(), input::required(seg, k, "segments")?.clone());
-    }
-    let subject = parse_subject(&Value::Object(subj), "subject").map_err(|e| {
-        let k = e.field.trim_start_matches("subject.").to_string();
-        let field = if k == "mass_kg" || k == "stature_cm" { join("anthropometry", &k) } else { join("segments", &k) };
-        FieldError::new(field, e.reason)
-    })?;
-    let stature_cm = subject.stature_cm.expect("stature_cm is required above");
-
-    let mf = input::object(input::required(o, "mvc_forces_N", "")?, "mvc_forces_N")?;
-    let names: Vec<&str> = MvcTest::ALL.iter().map(|m| m.as_str()).collect();
-    input::only_keys(mf, &names, "mvc_forces_N")?;
-    let mut mvc_forces_n = [None; 6];
-    for (i, m) in MvcTest::ALL.iter().enumerate() {
-        if let Some(x) = input::optional(mf, m.as_str()) {
-            let f = join("mvc_forces_N", m.as_str());
-            let n = input::number(x, &f)?;
-            if !(0.0..=20_000.0).contains(&n) {
-                return Err(FieldError::new(f, format!("{n} N is outside 0 to 20000 N")));
-            }
-            mvc_forces_n[i] = Some(n);
-        }
-    }
-
-    let mut conditions = Vec::new();
-    if let Some(cs) = input::optional(o, "conditions") {
-        for (i, c) in input::array(cs, "conditions")?.iter().enumerate() {
-            conditions.push(parse_condition(c, &format!("conditions[{i}]"))?);
-        }
-    }
-
-    let em = input::object(input::required(o, "emg_max", "")?, "emg_max")?;
-    let channels = em.iter().map(|(ch, e)| parse_channel(ch, e)).collect();
-
-    let mut belts = BeltPositions::default();
-    if let Some(t) = input::optional(o, "tuning") {
-        let to = input::object(t, "tuning")?;
-        input::only_keys(to, &["tibia_belt_fraction", "femur_belt_fraction"], "tuning")?;
-        for (k, slot) in [("tibia_belt_fraction", &mut belts.tibia), ("femur_belt_fraction", &mut belts.femur)] {
-            if let Some(x) = input::optional(to, k) {
-                let f = join("tuning", k);
-                let n = input::number(x, &f)?;
-                let (lo, hi) = mvc::BELT_FRACTION_RANGE;
-                if !(lo..=hi).contains(&n) {
-                    return Err(FieldError::new(f, format!("{n} is outside {lo} to {hi} (fraction of the segment from its proximal joint)")));
-                }
-                *slot = n;
-            }
-        }
-    }
-    Ok(TuningInput { id, mass_kg: subject.mass_kg, stature_cm, segments: subject.segments, mvc_forces_n, conditions, channels, belts })
-}
-
-fn parse_condition(c: &Value, field: &str) -> Result<ConditionInput, FieldError> {
-    let o = input::object(c, field)?;
-    input::only_keys(o, CONDITION_KEYS, field)?;
-    let tf = join(field, "test");
-    let test = input::string(input::required(o, "test", field)?, &tf)?;
-    let condition: Condition = test.parse().map_err(|e: String| FieldError::new(&tf, e))?;
-    let pf = join(field, "pedal");
-    let p = input::object(input::required(o, "pedal", field)?, &pf)?;
-    input::only_keys(p, &["force_x_N", "force_y_N", "torque_z_Nm"], &pf)?;
-    let pn = |k: &str| input::number(input::required(p, k, &pf)?, &join(&pf, k));
-    let pedal = Pedal { force_x_n: pn("force_x_N")?, force_y_n: pn("force_y_N")?, torque_z_nm: pn("torque_z_Nm")? };
-    let sf = join(field, "posture");
-    let s = input::object(input::required(o, "posture", field)?, &sf)?;
-    input::only_keys(s, &["convention", "hip_flexion", "hip_abduction", "knee", "ankle"], &sf)?;
-    if let Some(cv) = input::optional(s, "convention") {
-        let cf = join(&sf, "convention");
-        if input::string(cv, &cf)? != "seed" {
-            return Err(FieldError::new(cf, "must be \"seed\" (the study's included angles)"));
-        }
-    }
-    let sn = |k: &str| input::number(input::required(s, k, &sf)?, &join(&sf, k));
-    let posture = SeedPosture { hip_flexion: sn("hip_flexion")?, hip_abduction: sn("hip_abduction")?, knee: sn("knee")?, ankle: sn("ankle")? };
-    Ok(ConditionInput { condition, pedal, posture })
-}
-
-/// A channel entry; problems are kept for the warnings, not raised.
-fn parse_channel(ch: &str, e: &Value) -> ChannelInput {
-    let mut ci = ChannelInput { channel: ch.to_string(), trial_label: None, test: None, activation: None, problem: None };
-    let Some(o) = e.as_object() else {
-        ci.problem = Some(format!("emg_max.{ch} must be an object with trial, test and activation"));
-        return ci;
-    };
-    let mut problems = Vec::new();
-    for (k, v) in o {
-        match (k.as_str(), v) {
-            (_, Value::Null) => {}
-            ("trial", Value::String(s)) => ci.trial_label = Some(s.clone()),
-            ("test", Value::String(s)) => ci.test = Some(s.clone()),
-            ("activation", v) => match input::number(v, &format!("emg_max.{ch}.activation")) {
-                Ok(a) => ci.activation = Some(a),
-                Err(e) => problems.push(e.to_string()),
-            },
-            ("trial" | "test", _) => problems.push(format!("emg_max.{ch}.{k} must be a string")),
-            _ => problems.push(format!("emg_max.{ch}.{k} is not a known field (trial, test, activation)")),
-        }
-    }
-    if !problems.is_empty() {
-        ci.problem = Some(problems.join("; "));
-    }
-    ci
+    input::from_value::<TuningRequest>(v.clone())?.checked()
 }

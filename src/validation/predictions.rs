@@ -6,7 +6,8 @@
 
 use super::plot::{scatter_grid, Panel};
 use crate::model::Model;
-use crate::tasks::{channels, predict_value};
+use crate::input::FieldError;
+use crate::tasks::{channels, PredictionRequest};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -32,6 +33,15 @@ fn f(v: &Value) -> f64 {
 }
 
 /// A task request for one condition of a subject file (Appendix C or Table 4-3).
+/// A request the report writes as JSON (from the subject files), its answer read back
+/// as JSON by name. The range rules are not applied: the sign-flip evidence loads the
+/// model outside the study's conventions on purpose.
+fn predict_value(model: &Model, req: &Value) -> Result<Value, FieldError> {
+    let typed: PredictionRequest = crate::input::from_value(req.clone())?;
+    let p = crate::tasks::predict_case(model, &typed)?;
+    Ok(serde_json::to_value(p).expect("a prediction serialises"))
+}
+
 pub fn condition_request(subject: &Value, condition: &Value, factors: &Value, criterion: &str) -> Value {
     let a = &subject["anthropometry"];
     let s = &subject["segments"];
@@ -176,7 +186,7 @@ fn evidence(model: &Model, average: &Value, factors: &Value, t44: &Value, cond: 
     for name in CONDITIONS {
         let c = cond(name)?;
         let p = &c["posture"];
-        let seed = crate::tasks::conventions::SeedPosture { hip_flexion: f(&p["hip_flexion"]), hip_abduction: f(&p["hip_abduction"]), knee: f(&p["knee"]), ankle: f(&p["ankle"]) };
+        let seed = crate::tasks::conventions::SeedPosture::new(f(&p["hip_flexion"]), f(&p["hip_abduction"]), f(&p["knee"]), f(&p["ankle"]));
         let q = crate::geometry::LegPosture::from_degrees(seed.to_model_deg());
         crate::geometry::forward_kinematics(model, &mut ws, crate::model::Side::Right, &q, &crate::tasks::conventions::pelvis_pose(crate::tasks::conventions::SEATBACK_DEG));
         let calcn = crate::tasks::conventions::calcaneus(model, crate::model::Side::Right);

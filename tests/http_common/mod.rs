@@ -70,14 +70,17 @@ pub fn test_app_with(engine: legforce::api::Engine) -> TestApp {
 /// muscle force is mass_kg x knee_flexors factor, to show what the service substituted.
 pub fn standin_engine() -> legforce::api::Engine {
     use legforce::input::FieldError;
-    fn predict(_: &Model, req: &Value) -> Result<Value, FieldError> {
-        let mass = req.pointer("/subject/mass_kg").and_then(Value::as_f64).ok_or_else(|| FieldError::new("subject.mass_kg", "is required"))?;
-        let kf = req.pointer("/strength/groups/knee_flexors").and_then(Value::as_f64).ok_or_else(|| FieldError::new("strength", "is required"))?;
-        Ok(json!({"max_activation": 0.45, "within_strength": true,
+    use legforce::tasks::{Prediction, PredictionRequest};
+    fn predict(_: &Model, req: &PredictionRequest) -> Result<Prediction, FieldError> {
+        let c = req.common();
+        let mass = c.subject.as_ref().map(|s| s.mass_kg).ok_or_else(|| FieldError::new("subject.mass_kg", "is required"))?;
+        let kf = c.strength.as_ref().and_then(|s| s.groups).and_then(|g| g.knee_flexors).ok_or_else(|| FieldError::new("strength", "is required"))?;
+        Ok(serde_json::from_value(json!({"max_activation": 0.45, "within_strength": true,
             "criterion": "minmax",
             "muscles": [{"name": "Soleus", "side": "right", "force_N": mass * kf, "activation": 0.45, "strength_N": 2830.0 * kf, "group": "knee_flexors", "length_m": 0.3, "mass_kg": 1.5}],
-            "joint_moments_Nm": {"right": {}}, "joint_reactions_N": {"right": {}}, "muscle_joint_forces_N": {"right": {}}, "supports_Nm": {}, "model_posture_deg": {"right": {}},
+            "joint_moments_Nm": {}, "joint_reactions_N": {}, "muscle_joint_forces_N": {}, "supports_Nm": {}, "model_posture_deg": {},
             "solver": {"status": "Solved", "iterations": 12, "solve_time_us": 80, "geometry_time_us": 8, "stages": []}}))
+        .expect("the stand-in prediction has the response's shape"))
     }
     fn tune(_: &Model, input: &Value) -> Result<Value, FieldError> {
         let k = input.pointer("/mvc_forces_N/knee_extension").and_then(Value::as_f64).ok_or_else(|| FieldError::new("mvc_forces_N", "is required"))?;
@@ -322,85 +325,62 @@ pub fn template_for(path: &str) -> Option<String> {
     best.map(|(_, t)| t)
 }
 
-fn resolve(schema: &Value) -> &Value {
-    match schema.get("$ref").and_then(Value::as_str) {
-        Some(r) => {
-            let name = r.rsplit('/').next().unwrap();
-            resolve(&spec()["components"]["schemas"][name])
+/// `schema` with `additionalProperties: false` on every object schema that lists its
+/// properties and leaves others open: the spec's response types document every field
+/// they have, so an extra one in a reply is undocumented.
+fn strict(mut schema: Value) -> Value {
+    match &mut schema {
+        Value::Object(o) => {
+            if o.contains_key("properties") && !o.contains_key("additionalProperties") {
+                o.insert("additionalProperties".into(), Value::Bool(false));
+            }
+            for v in o.values_mut() {
+                *v = strict(std::mem::take(v));
+            }
         }
-        None => schema,
+        Value::Array(a) => {
+            for v in a.iter_mut() {
+                *v = strict(std::mem::take(v));
+            }
+        }
+        _ => {}
+    }
+    schema
+}
+
+/// A JSON Schema 2020-12 validator (OpenAPI 3.1's dialect: `oneOf` means exactly one)
+/// for `schema` of openapi.yaml, its `$ref`s resolved against the spec's components.
+pub fn validator(schema: &Value) -> std::sync::Arc<jsonschema::Validator> {
+    static CACHE: OnceLock<std::sync::Mutex<std::collections::HashMap<String, std::sync::Arc<jsonschema::Validator>>>> = OnceLock::new();
+    let key = schema.to_string();
+    let cache = CACHE.get_or_init(Default::default);
+    if let Some(v) = cache.lock().unwrap().get(&key) {
+        return v.clone();
+    }
+    let mut root = strict(schema.clone());
+    root.as_object_mut().expect("a schema object").insert("components".into(), strict(spec()["components"].clone()));
+    let v = std::sync::Arc::new(
+        jsonschema::options().with_draft(jsonschema::Draft::Draft202012).build(&root).unwrap_or_else(|e| panic!("openapi.yaml schema does not compile: {e}")),
+    );
+    cache.lock().unwrap().insert(key, v.clone());
+    v
+}
+
+/// Validates `v` against a schema of openapi.yaml; the error lists every violation with its path.
+pub fn validate(v: &Value, schema: &Value, at: &str) -> Result<(), String> {
+    let validator = validator(schema);
+    let errors: Vec<String> = validator.iter_errors(v).map(|e| format!("{at}{}: {e}", e.instance_path())).collect();
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(errors.join("; "))
     }
 }
 
-/// Validates `v` against an OpenAPI 3.1 schema (the subset utoipa emits).
-pub fn validate(v: &Value, schema: &Value, at: &str) -> Result<(), String> {
-    let schema = resolve(schema);
-    for key in ["oneOf", "anyOf"] {
-        if let Some(alts) = schema.get(key).and_then(Value::as_array) {
-            if !alts.iter().any(|s| validate(v, s, at).is_ok()) {
-                return Err(format!("{at}: {v} matches none of {key}"));
-            }
-        }
-    }
-    if let Some(all) = schema.get("allOf").and_then(Value::as_array) {
-        for s in all {
-            validate(v, s, at)?;
-        }
-    }
-    if let Some(t) = schema.get("type") {
-        let types: Vec<&str> = match t {
-            Value::String(s) => vec![s.as_str()],
-            Value::Array(a) => a.iter().filter_map(Value::as_str).collect(),
-            _ => vec![],
-        };
-        let ok = types.iter().any(|t| match *t {
-            "null" => v.is_null(),
-            "boolean" => v.is_boolean(),
-            "integer" => v.is_i64() || v.is_u64(),
-            "number" => v.is_number(),
-            "string" => v.is_string(),
-            "array" => v.is_array(),
-            "object" => v.is_object(),
-            _ => true,
-        });
-        if !ok {
-            return Err(format!("{at}: {v} is not of type {t}"));
-        }
-    }
-    if let Some(e) = schema.get("enum").and_then(Value::as_array) {
-        if !e.contains(v) {
-            return Err(format!("{at}: {v} not in enum {e:?}"));
-        }
-    }
-    if let Some(o) = v.as_object() {
-        for r in schema.get("required").and_then(Value::as_array).into_iter().flatten() {
-            let r = r.as_str().unwrap();
-            if !o.contains_key(r) {
-                return Err(format!("{at}: missing required {r}"));
-            }
-        }
-        let props = schema.get("properties").and_then(Value::as_object);
-        for (k, x) in o {
-            match props.and_then(|p| p.get(k)) {
-                Some(s) => validate(x, s, &format!("{at}.{k}"))?,
-                None => match schema.get("additionalProperties") {
-                    Some(Value::Bool(false)) => return Err(format!("{at}: unexpected property {k}")),
-                    Some(s @ Value::Object(_)) => validate(x, s, &format!("{at}.{k}"))?,
-                    _ if props.is_some() && schema.get("additionalProperties").is_none() => {
-                        // utoipa schemas of structs list every field: an extra one is undocumented.
-                        return Err(format!("{at}: undocumented property {k}"));
-                    }
-                    _ => {}
-                },
-            }
-        }
-    }
-    if let (Some(a), Some(items)) = (v.as_array(), schema.get("items")) {
-        for (i, x) in a.iter().enumerate() {
-            validate(x, items, &format!("{at}[{i}]"))?;
-        }
-    }
-    Ok(())
+/// The schema of a named component, as a `$ref`.
+pub fn component(name: &str) -> Value {
+    assert!(spec()["components"]["schemas"].get(name).is_some(), "openapi.yaml has no schema {name}");
+    serde_json::json!({"$ref": format!("#/components/schemas/{name}")})
 }
 
 /// Every reply must be a documented status of its operation with a body matching its schema.

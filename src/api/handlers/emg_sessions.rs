@@ -10,7 +10,7 @@
 
 use super::path_id;
 use super::sessions::{idempotency, store_session};
-use crate::api::dto::{from_value, EmgMaxDto, EmgUploadInput, MvcForcesDto, Session, SessionInput};
+use crate::api::dto::{from_value, EmgMaxDto, EmgUploadInput, MvcForces, Session, SessionInput};
 use crate::api::error::ApiError;
 use crate::api::extract::{UploadJsonBody, WriteAccess};
 use crate::api::state::AppState;
@@ -100,7 +100,7 @@ fn session_input(manifest: &Manifest, p: &ProcessedSession, trials: Vec<crate::a
         ));
     }
     let f = |t: &str| force(t).expect("checked");
-    let mvc = MvcForcesDto {
+    let mvc = MvcForces {
         knee_extension: f("knee_extension"),
         knee_flexion: f("knee_flexion"),
         hip_extension: f("hip_extension"),

@@ -16,7 +16,7 @@ pub async fn healthz() -> Json<Health> {
 /// Readiness: the database answers a query.
 #[utoipa::path(get, path = "/readyz", tag = "health", responses((status = 200, description = "Ready", body = Health)))]
 pub async fn readyz(State(app): State<AppState>) -> Result<Json<Health>, ApiError> {
-    app.db(|s| s.ping()).await.map_err(|e| ApiError::Unavailable(format!("database not reachable: {}", e.problem()["detail"])))?;
+    app.db(|s| s.ping()).await.map_err(|e| ApiError::Unavailable(format!("database not reachable: {}", e.problem().detail)))?;
     Ok(Json(Health { status: "ready".into() }))
 }
 

@@ -1,36 +1,22 @@
-use crate::api::dto::{BatchRequest, BatchResponse, Prediction, PredictionRequest};
+use crate::api::dto::{from_value, BatchBody, BatchItem, BatchRequest, BatchResponse, Prediction, PredictionRequest, ProfileSelector, ProfileUsed};
 use crate::api::error::ApiError;
 use crate::api::extract::{JsonBody, ReadAccess};
 use crate::api::state::AppState;
 use crate::store::StoreError;
+use crate::tasks::request::{GroupFactors, Strength};
 use axum::extract::State;
 use axum::Json;
-use serde_json::{json, Value};
+use serde_json::Value;
 
-/// Replaces `subject_id` + `profile` by the stored anthropometry (`subject`) and the
-/// profile's factors (`strength.groups`); adds `profile_used` to say which. A request
-/// without `subject_id` passes unchanged.
-pub async fn resolve(app: &AppState, mut req: Value) -> Result<(Value, Option<Value>), ApiError> {
-    let Some(obj) = req.as_object_mut() else {
-        return Err(ApiError::invalid("(body)", "must be an object"));
-    };
-    let Some(sid) = obj.remove("subject_id") else {
-        if obj.contains_key("profile") {
-            return Err(ApiError::invalid("profile", "is only meaningful with subject_id"));
-        }
-        return Ok((req, None));
-    };
-    let subject_id = sid.as_i64().filter(|&i| i > 0).ok_or_else(|| ApiError::invalid("subject_id", "must be a positive integer"))?;
-    for k in ["subject", "strength"] {
-        if obj.contains_key(k) {
-            return Err(ApiError::invalid(k, "give either subject_id with profile, or subject and strength inline"));
-        }
-    }
-    let version = match obj.remove("profile") {
-        Some(Value::String(s)) if s == "current" => None,
-        Some(v) if v.as_i64().is_some_and(|n| n > 0) => v.as_i64(),
-        Some(_) => return Err(ApiError::invalid("profile", "must be \"current\" or a profile version number")),
-        None => return Err(ApiError::invalid("profile", "is required with subject_id (\"current\" or a version number)")),
+/// Puts the stored anthropometry and the profile's group factors in place of
+/// `subject_id` + `profile`, and says which it used. A request without
+/// `subject_id` passes unchanged.
+pub async fn resolve(app: &AppState, req: &mut PredictionRequest) -> Result<Option<ProfileUsed>, ApiError> {
+    let common = req.common();
+    let (Some(subject_id), Some(profile)) = (common.subject_id, common.profile) else { return Ok(None) };
+    let version = match profile {
+        ProfileSelector::Named(_) => None,
+        ProfileSelector::Version(v) => Some(i64::from(v)),
     };
     let found = app
         .db(move |s| {
@@ -57,24 +43,26 @@ pub async fn resolve(app: &AppState, mut req: Value) -> Result<(Value, Option<Va
         ),
         Some(v) => ApiError::invalid("profile", format!("subject {subject_id} has no profile version {v}")),
     })?;
-    let a = &subject.anthropometry;
-    obj.insert(
-        "subject".into(),
-        json!({"mass_kg": a.mass_kg, "stature_cm": a.stature_cm, "hip_to_hip_cm": a.hip_to_hip_cm, "femur_cm": a.femur_cm, "leg_cm": a.leg_cm}),
-    );
-    obj.insert("strength".into(), json!({"groups": profile.group_factors}));
-    let used = json!({"subject_id": subject_id, "profile_id": profile.id, "version": profile.version});
-    Ok((req, Some(used)))
+    let factors: crate::api::dto::TunedGroupFactors = serde_json::from_value(profile.group_factors.clone())
+        .map_err(|e| ApiError::Internal(format!("profile {}: stored group factors: {e}", profile.id)))?;
+    let groups = GroupFactors {
+        knee_flexors: Some(factors.knee_flexors),
+        knee_extensors: Some(factors.knee_extensors),
+        hip_abductors: Some(factors.hip_abductors),
+        hip_adductors: Some(factors.hip_adductors),
+    };
+    req.substitute(subject.anthropometry.clone(), Strength { groups: Some(groups), ..Strength::default() });
+    Ok(Some(ProfileUsed { subject_id, profile_id: profile.id, version: profile.version }))
 }
 
-async fn predict_one(app: &AppState, req: Value) -> Result<Value, ApiError> {
-    let (req, used) = resolve(app, req).await?;
+async fn predict_one(app: &AppState, body: Value) -> Result<Prediction, ApiError> {
+    let mut req: PredictionRequest = from_value(body)?;
+    req.validate()?;
+    let used = resolve(app, &mut req).await?;
     let predict = app.engine.predict;
     let mut out = app.cpu(move |model| predict(model, &req)).await??;
     app.metrics.observe_prediction(&out);
-    if let (Some(used), Some(o)) = (used, out.as_object_mut()) {
-        o.insert("profile_used".into(), used);
-    }
+    out.profile_used = used;
     Ok(out)
 }
 
@@ -85,7 +73,7 @@ async fn predict_one(app: &AppState, req: Value) -> Result<Value, ApiError> {
 #[utoipa::path(post, path = "/v1/predictions", tag = "predictions", request_body = PredictionRequest,
     responses((status = 200, description = "The prediction", body = Prediction)),
     security(("bearer" = ["read"])))]
-pub async fn post(_: ReadAccess, State(app): State<AppState>, JsonBody(req): JsonBody) -> Result<Json<Value>, ApiError> {
+pub async fn post(_: ReadAccess, State(app): State<AppState>, JsonBody(req): JsonBody) -> Result<Json<Prediction>, ApiError> {
     Ok(Json(predict_one(&app, req).await?))
 }
 
@@ -95,37 +83,29 @@ pub async fn post(_: ReadAccess, State(app): State<AppState>, JsonBody(req): Jso
 #[utoipa::path(post, path = "/v1/predictions:batch", tag = "predictions", request_body = BatchRequest,
     responses((status = 200, description = "One result per request, in order", body = BatchResponse)),
     security(("bearer" = ["read"])))]
-pub async fn batch(_: ReadAccess, State(app): State<AppState>, JsonBody(body): JsonBody) -> Result<Json<Value>, ApiError> {
-    let obj = body.as_object().ok_or_else(|| ApiError::invalid("(body)", "must be an object {\"requests\": [...]}"))?;
-    if let Some(k) = obj.keys().find(|k| *k != "requests") {
-        return Err(ApiError::invalid(k.clone(), "unknown field (expected requests)"));
-    }
-    let requests = obj
-        .get("requests")
-        .ok_or_else(|| ApiError::invalid("requests", "is required"))?
-        .as_array()
-        .ok_or_else(|| ApiError::invalid("requests", "must be an array"))?;
+pub async fn batch(_: ReadAccess, State(app): State<AppState>, JsonBody(body): JsonBody) -> Result<Json<BatchResponse>, ApiError> {
+    let BatchRequest { requests } = from_value(body)?;
     if requests.len() > app.limits.batch_max {
         return Err(ApiError::invalid("requests", format!("holds {} requests; at most {} per batch", requests.len(), app.limits.batch_max)));
     }
+    let n = requests.len();
     let mut set = tokio::task::JoinSet::new();
-    for (i, r) in requests.iter().cloned().enumerate() {
+    for (i, r) in requests.into_iter().enumerate() {
         let app = app.clone();
         set.spawn(async move { (i, predict_one(&app, r).await) });
     }
-    let mut results = vec![Value::Null; requests.len()];
+    let mut results: Vec<Option<BatchItem>> = (0..n).map(|_| None).collect();
     while let Some(done) = set.join_next().await {
         let (i, r) = done.map_err(|e| ApiError::Internal(format!("batch item: {e}")))?;
-        results[i] = match r {
-            Ok(p) => json!({"status": 200, "body": p}),
+        results[i] = Some(match r {
+            Ok(p) => BatchItem { status: 200, body: BatchBody::Prediction(Box::new(p)) },
             Err(e) => {
-                let problem = e.problem();
                 if let ApiError::Internal(cause) = &e {
                     tracing::error!(%cause, item = i, "internal error in batch item");
                 }
-                json!({"status": e.status().as_u16(), "body": problem})
+                BatchItem { status: e.status().as_u16(), body: BatchBody::Problem(e.problem()) }
             }
-        };
+        });
     }
-    Ok(Json(json!({"results": results})))
+    Ok(Json(BatchResponse { results: results.into_iter().map(|r| r.expect("every item joined")).collect() }))
 }

@@ -1,5 +1,5 @@
 use super::{page, paginate, path_id};
-use crate::api::dto::{profile_json, ProfilePage, StrengthProfile, TuningInput, TuningResult};
+use crate::api::dto::{profile_json, ProfilePage, StrengthProfile, TuningReport, TuningRequest};
 use crate::api::error::ApiError;
 use crate::api::extract::{JsonBody, ReadAccess, WriteAccess};
 use crate::api::state::AppState;
@@ -97,8 +97,8 @@ pub async fn version(_: ReadAccess, State(app): State<AppState>, Path((id, v)): 
 
 /// Tunes strength from inline data (a subjects/ file's shape) and answers the result;
 /// nothing is stored.
-#[utoipa::path(post, path = "/v1/strength-tuning", tag = "strength", request_body = TuningInput,
-    responses((status = 200, description = "Per-channel comparison and group factors", body = TuningResult)),
+#[utoipa::path(post, path = "/v1/strength-tuning", tag = "strength", request_body = TuningRequest,
+    responses((status = 200, description = "Per-channel comparison and group factors", body = TuningReport)),
     security(("bearer" = ["read"])))]
 pub async fn tune_inline(_: ReadAccess, State(app): State<AppState>, JsonBody(body): JsonBody) -> Result<Json<Value>, ApiError> {
     let metrics = app.metrics.clone();

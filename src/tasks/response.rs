@@ -1,0 +1,273 @@
+//! The prediction response: one type for `legforce predict`'s output and the
+//! body of `POST /v1/predictions`. SI units, named in the fields; vectors are
+//! `[x, y, z]` in the world frame (X forward, Y up, Z to the right).
+
+use super::loadcase::{self, Solution};
+use super::request::{Anthropometry, CriterionName, ModelPosture, PredictionRequest, Task};
+use crate::model::{Group, Model, SegmentLengths, Side};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use utoipa::ToSchema;
+
+/// Muscle density used by the study's FE model, kg/m^3 (section 5.2.1).
+pub const MUSCLE_DENSITY_KG_M3: f64 = 1056.0;
+
+/// Muscle mass at a length: density x PCSA x cos(pennation) x length (Table A1 PCSA and pennation).
+pub fn muscle_mass_kg(m: &crate::model::Muscle, length_m: f64) -> f64 {
+    MUSCLE_DENSITY_KG_M3 * m.pcsa_cm2 * 1e-4 * m.pennation_deg.to_radians().cos() * length_m
+}
+
+/// `-0.0` printed as `0`: a sign that carries no information confuses readers and diffs.
+fn clean(x: f64) -> f64 {
+    x + 0.0
+}
+
+fn clean3(v: &nalgebra::Vector3<f64>) -> [f64; 3] {
+    [clean(v.x), clean(v.y), clean(v.z)]
+}
+
+/// A value per leg; a leg not solved is left out.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(bound(deserialize = "T: Deserialize<'de>"))]
+pub struct PerSide<T> {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub right: Option<T>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub left: Option<T>,
+}
+
+impl<T> Default for PerSide<T> {
+    fn default() -> Self {
+        PerSide { right: None, left: None }
+    }
+}
+
+impl<T> PerSide<T> {
+    pub fn get(&self, side: Side) -> Option<&T> {
+        match side {
+            Side::Right => self.right.as_ref(),
+            Side::Left => self.left.as_ref(),
+        }
+    }
+    fn set(&mut self, side: Side, value: T) {
+        match side {
+            Side::Right => self.right = Some(value),
+            Side::Left => self.left = Some(value),
+        }
+    }
+}
+
+/// A value per leg coordinate (OpenSim names and signs).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct CoordinateValues {
+    pub hip_flexion: f64,
+    pub hip_adduction: f64,
+    pub hip_rotation: f64,
+    pub knee_angle: f64,
+    pub ankle_angle: f64,
+    pub subtalar_angle: f64,
+}
+
+impl CoordinateValues {
+    pub(crate) fn from(q: &[f64]) -> CoordinateValues {
+        let c = |k: usize| clean(q[k]);
+        CoordinateValues { hip_flexion: c(0), hip_adduction: c(1), hip_rotation: c(2), knee_angle: c(3), ankle_angle: c(4), subtalar_angle: c(5) }
+    }
+}
+
+/// Forces at the three joints of a leg, [x, y, z], N.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct JointForces {
+    pub hip: [f64; 3],
+    pub knee: [f64; 3],
+    pub ankle: [f64; 3],
+}
+
+impl JointForces {
+    fn from(r: &crate::geometry::statics::JointReactions) -> JointForces {
+        JointForces { hip: clean3(&r.hip), knee: clean3(&r.knee), ankle: clean3(&r.ankle) }
+    }
+}
+
+/// The free footplate reactions of the `"cartesian"` support model.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[allow(non_snake_case)]
+pub struct PlateReactions {
+    /// Lateral force along world Z, N.
+    pub force_z_N: f64,
+    /// Moment about world X (fore-aft), N m.
+    pub moment_x_Nm: f64,
+    /// Moment about world Y (vertical), N m.
+    pub moment_y_Nm: f64,
+}
+
+/// One muscle of one leg.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct MuscleForce {
+    /// Table A1 name.
+    #[schema(example = "Soleus")]
+    pub name: String,
+    pub side: Side,
+    /// Muscle force, N (>= 0).
+    #[serde(rename = "force_N")]
+    pub force_n: f64,
+    /// Force over strength, dimensionless: within strength at 1 or below.
+    pub activation: f64,
+    /// The strength used (Table A1 times the strength factors), N.
+    #[serde(rename = "strength_N")]
+    pub strength_n: f64,
+    /// Table 4-1 strength group (null: Piriformis, in none).
+    pub group: Option<Group>,
+    /// Muscle-tendon path length at the posture, m.
+    pub length_m: f64,
+    /// Muscle mass at the posture, 1056 kg/m^3 x PCSA x cos(pennation) x length, kg.
+    pub mass_kg: f64,
+}
+
+/// One interior-point solve of the recruitment.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct SolverStage {
+    pub side: Side,
+    /// e.g. minmax-lp, min-norm-soc, lex-level-2, elastic-feasibility.
+    pub name: String,
+    /// Clarabel's status, e.g. Solved.
+    pub status: String,
+    pub iterations: u32,
+    /// Setup plus solve time, microseconds.
+    pub time_us: u64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct SolverInfo {
+    /// The solver outcome: "Solved" (problems without a solution are errors).
+    pub status: String,
+    pub iterations: u32,
+    /// Recruitment time summed over the legs, microseconds.
+    pub solve_time_us: u64,
+    /// Kinematics, lengths, moment arms and load Jacobians, microseconds.
+    pub geometry_time_us: u64,
+    pub stages: Vec<SolverStage>,
+}
+
+/// The subject the model was scaled to.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct ScaledSubject {
+    pub mass_kg: f64,
+    pub stature_cm: f64,
+    pub segment_lengths_m: SegmentLengths,
+}
+
+/// Which stored data a prediction by `subject_id` used.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct ProfileUsed {
+    pub subject_id: i64,
+    pub profile_id: i64,
+    pub version: i64,
+}
+
+/// A prediction: the muscle forces of each leg solved, the joint loads, and how the solve went.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[allow(non_snake_case)]
+pub struct Prediction {
+    /// The largest muscle activation (the min/max criterion's level), dimensionless.
+    pub max_activation: f64,
+    /// Whether every muscle stays within its strength (max_activation <= 1, to 1e-6):
+    /// false means the strengths given cannot produce the loads in this posture.
+    pub within_strength: bool,
+    /// The criterion, as the request named it.
+    pub criterion: CriterionName,
+    /// The polynomial criterion's power.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub power: Option<u8>,
+    /// The task, for task requests.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub task: Option<Task>,
+    /// 35 per leg solved, in Table A1 order, right leg first.
+    pub muscles: Vec<MuscleForce>,
+    /// Per leg, per coordinate: the moment the muscles supply, N m (OpenSim's coordinate signs).
+    pub joint_moments_Nm: PerSide<CoordinateValues>,
+    /// Per leg: the moments carried by supports rather than muscles, per supported coordinate, N m.
+    pub supports_Nm: PerSide<BTreeMap<String, f64>>,
+    /// Per leg: the joint reaction forces (all forces: muscles, loads, weight), N.
+    pub joint_reactions_N: PerSide<JointForces>,
+    /// Per leg: the part of the joint forces that muscle tension alone produces, N.
+    pub muscle_joint_forces_N: PerSide<JointForces>,
+    /// Per leg: the posture as the model's coordinates, degrees.
+    pub model_posture_deg: PerSide<ModelPosture>,
+    /// Per leg: free footplate reactions, when `supports` is "cartesian".
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plate_reactions: Option<PerSide<PlateReactions>>,
+    /// The subject the model was scaled to, when the request gave one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub subject: Option<ScaledSubject>,
+    pub solver: SolverInfo,
+    /// Present when the request named `subject_id`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile_used: Option<ProfileUsed>,
+}
+
+impl Prediction {
+    /// The response to `req`, solved as `s` on `model` (the model scaled to the subject).
+    pub fn new(model: &Model, req: &PredictionRequest, s: &Solution) -> Prediction {
+        let mut p = Prediction {
+            max_activation: clean(s.max_activation()),
+            within_strength: s.within_strength(),
+            criterion: req.common().criterion,
+            power: match req.common().criterion {
+                CriterionName::Polynomial => Some(req.common().power.unwrap_or(2)),
+                _ => None,
+            },
+            task: req.task(),
+            muscles: Vec::with_capacity(35 * s.legs.len()),
+            joint_moments_Nm: PerSide::default(),
+            supports_Nm: PerSide::default(),
+            joint_reactions_N: PerSide::default(),
+            muscle_joint_forces_N: PerSide::default(),
+            model_posture_deg: PerSide::default(),
+            plate_reactions: None,
+            subject: req.common().subject.as_ref().map(|a: &Anthropometry| ScaledSubject { mass_kg: a.mass_kg, stature_cm: a.stature_cm, segment_lengths_m: a.segments() }),
+            solver: SolverInfo { status: "Solved".into(), iterations: 0, solve_time_us: 0, geometry_time_us: 0, stages: Vec::new() },
+            profile_used: None,
+        };
+        for leg in &s.legs {
+            let side = leg.side;
+            let r = &leg.recruitment;
+            for (i, name) in model.muscle_names.iter().enumerate() {
+                let m = &model.muscles[model.leg(side).muscles[i]];
+                p.muscles.push(MuscleForce {
+                    name: name.clone(),
+                    side,
+                    force_n: clean(r.forces[i]),
+                    activation: clean(r.activations[i]),
+                    strength_n: leg.strengths[i],
+                    group: m.group,
+                    length_m: leg.lengths[i],
+                    mass_kg: muscle_mass_kg(m, leg.lengths[i]),
+                });
+            }
+            p.joint_moments_Nm.set(side, CoordinateValues::from(&leg.muscle_moments));
+            p.supports_Nm.set(side, leg.supports.iter().map(|(k, v)| (crate::model::LEG_COORDINATES[*k].to_string(), clean(*v))).collect());
+            if let Some([fz, mx, my]) = leg.plate {
+                debug_assert_eq!(loadcase::PLATE_REACTIONS, ["force_z_N", "moment_x_Nm", "moment_y_Nm"]);
+                let plate = PlateReactions { force_z_N: clean(fz), moment_x_Nm: clean(mx), moment_y_Nm: clean(my) };
+                p.plate_reactions.get_or_insert_with(PerSide::default).set(side, plate);
+            }
+            p.joint_reactions_N.set(side, JointForces::from(&leg.reactions));
+            p.muscle_joint_forces_N.set(side, JointForces::from(&leg.muscle_reactions));
+            // Degrees to 1e-9: the round trip through radians adds digits the request never had (58.49999999999999).
+            p.model_posture_deg.set(side, ModelPosture::from_deg(leg.posture.0.map(|q| clean((q.to_degrees() * 1e9).round() / 1e9))));
+            p.solver.iterations += r.iterations;
+            p.solver.solve_time_us += r.solve_time_us;
+            p.solver.geometry_time_us += leg.geometry_us;
+            for st in &r.stages {
+                p.solver.stages.push(SolverStage { side, name: st.name.clone(), status: st.status.clone(), iterations: st.iterations, time_us: st.time_us });
+            }
+        }
+        p
+    }
+
+    /// The muscle named `name` on `side`.
+    pub fn muscle(&self, side: Side, name: &str) -> Option<&MuscleForce> {
+        self.muscles.iter().find(|m| m.side == side && m.name == name)
+    }
+}
