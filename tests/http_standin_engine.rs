@@ -118,8 +118,8 @@ async fn a_tuning_run_tunes_exactly_the_subjects_with_newer_sessions() {
 
 /// The stand-in tune_value with the real engine's mass rule, so one subject can fail.
 fn mass_checking_engine() -> legforce::api::Engine {
-    fn tune(model: &legforce::model::Model, input: &Value) -> Result<Value, legforce::input::FieldError> {
-        let m = input["anthropometry"]["mass_kg"].as_f64().unwrap_or(f64::NAN);
+    fn tune(model: &legforce::model::Model, input: &legforce::tuning::TuningRequest) -> Result<legforce::tuning::TuningReport, legforce::input::FieldError> {
+        let m = input.anthropometry.mass_kg;
         if !(20.0..=300.0).contains(&m) {
             return Err(legforce::input::FieldError::new("anthropometry.mass_kg", format!("{m} kg is outside 20 to 300 kg")));
         }

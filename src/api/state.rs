@@ -5,7 +5,7 @@ use super::metrics::Metrics;
 use crate::input::FieldError;
 use crate::model::Model;
 use crate::tasks::{Prediction, PredictionRequest};
-use serde_json::Value;
+use crate::tuning::{TuningReport, TuningRequest};
 use crate::store::{Store, StoreError};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -41,8 +41,8 @@ impl Default for Limits {
 
 /// The prediction the service calls (`tasks::predict`).
 pub type PredictFn = fn(&Model, &PredictionRequest) -> Result<Prediction, FieldError>;
-/// The tuning the service calls on a subject file's JSON (`tuning::tune_value`).
-pub type TuneFn = fn(&Model, &Value) -> Result<Value, FieldError>;
+/// The tuning the service calls (`tuning::tune_request`).
+pub type TuneFn = fn(&Model, &TuningRequest) -> Result<TuningReport, FieldError>;
 
 /// The computations the service calls (tests substitute stand-ins to exercise
 /// the service around them).
@@ -54,7 +54,7 @@ pub struct Engine {
 
 impl Default for Engine {
     fn default() -> Self {
-        Engine { predict: crate::tasks::predict, tune: crate::tuning::tune_value }
+        Engine { predict: crate::tasks::predict, tune: crate::tuning::tune_request }
     }
 }
 

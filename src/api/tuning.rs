@@ -19,19 +19,23 @@
 
 use crate::input::FieldError;
 use crate::store::{DataStamp, NewHold, NewProfile, ProfileRow, RunRow, RunSubject, SessionRow, Store, StoreError, SubjectRow};
-use serde_json::{json, Map, Value};
+use crate::tasks::conventions::{Pedal, SeedPosture};
+use crate::tuning::{EmgMaxEntry, MvcForcesGiven, TuningAnthropometry, TuningCondition, TuningReport, TuningRequest};
+use serde::Deserialize;
+use serde_json::Value;
+use std::collections::BTreeMap;
 
-/// The tuning function (tune_value with the model bound; tests substitute their own).
-pub type Tuner<'a> = dyn Fn(&Value) -> Result<Value, FieldError> + Sync + 'a;
+/// The tuning function (`tuning::tune_request` with the model bound; tests substitute their own).
+pub type Tuner<'a> = dyn Fn(&TuningRequest) -> Result<TuningReport, FieldError> + Sync + 'a;
 
 #[derive(Debug)]
 pub enum TuneError {
     Store(StoreError),
     /// The subject has no session to tune from.
     NoSession { subject_id: i64 },
-    /// tune_value refused the input built from this session.
+    /// The tuning refused the input built from this session.
     Refused { session_id: i64, error: FieldError },
-    /// tune_value answered without four numeric group factors.
+    /// The tuning answered group factors that are not positive numbers.
     BadOutput(String),
 }
 
@@ -52,49 +56,59 @@ impl From<StoreError> for TuneError {
     }
 }
 
-/// tune_value's input from a subject and one of its sessions (the shape of a subjects/ file).
-pub fn tune_input(subject: &SubjectRow, session: &SessionRow) -> Value {
+/// What tuning reads of a stored session body (the sessions endpoint validated it
+/// when it was stored; a body written by an older version may no longer parse).
+#[derive(Deserialize)]
+#[allow(non_snake_case)]
+struct StoredSession {
+    #[serde(default)]
+    mvc_forces_N: MvcForcesGiven,
+    #[serde(default)]
+    trials: Vec<StoredTrial>,
+    #[serde(default)]
+    emg: BTreeMap<String, BTreeMap<String, f64>>,
+    #[serde(default)]
+    emg_max: BTreeMap<String, EmgMaxEntry>,
+}
+
+#[derive(Deserialize)]
+struct StoredTrial {
+    test: String,
+    pedal: Pedal,
+    posture: SeedPosture,
+}
+
+/// The tuning input from a subject and one of its sessions (the shape of a subjects/ file).
+pub fn tune_input(subject: &SubjectRow, session: &SessionRow) -> Result<TuningRequest, FieldError> {
     let a = &subject.anthropometry;
-    let b = &session.body;
-    let emg = b.get("emg").and_then(Value::as_object).cloned().unwrap_or_default();
-    let conditions: Vec<Value> = b
-        .get("trials")
-        .and_then(Value::as_array)
-        .map(|trials| {
-            trials
-                .iter()
-                .map(|t| {
-                    let mut c = Map::new();
-                    for k in ["test", "pedal", "posture"] {
-                        c.insert(k.into(), t.get(k).cloned().unwrap_or(Value::Null));
-                    }
-                    if let Some(e) = t.get("test").and_then(Value::as_str).and_then(|name| emg.get(name)) {
-                        c.insert("emg".into(), e.clone());
-                    }
-                    Value::Object(c)
-                })
-                .collect()
-        })
-        .unwrap_or_default();
-    json!({
-        "anthropometry": {"mass_kg": a.mass_kg, "stature_cm": a.stature_cm},
-        "segments": {"hip_to_hip_cm": a.hip_to_hip_cm, "femur_cm": a.femur_cm, "leg_cm": a.leg_cm},
-        "mvc_forces_N": b.get("mvc_forces_N").cloned().unwrap_or(Value::Null),
-        "conditions": conditions,
-        "emg_max": b.get("emg_max").cloned().unwrap_or(Value::Null),
+    let b: StoredSession = crate::input::from_value(session.body.clone()).map_err(|e| FieldError::new(format!("session {}: {}", session.id, e.field), e.reason))?;
+    let conditions = b
+        .trials
+        .into_iter()
+        .map(|t| TuningCondition { emg: b.emg.get(&t.test).cloned(), test: t.test, pedal: t.pedal, posture: t.posture, task: None, level: None, knee_target_deg: None, source: None })
+        .collect();
+    Ok(TuningRequest {
+        id: None,
+        source: None,
+        study: None,
+        anthropometry: TuningAnthropometry { mass_kg: a.mass_kg, stature_cm: a.stature_cm, age_yr: None, knee_height_cm: None, buttock_knee_length_cm: None, hip_breadth_cm: None },
+        segments: crate::tasks::request::SegmentsCm { hip_to_hip_cm: a.hip_to_hip_cm, femur_cm: a.femur_cm, leg_cm: a.leg_cm },
+        mvc_forces_N: b.mvc_forces_N,
+        conditions,
+        emg_max: b.emg_max,
+        tuning: None,
     })
 }
 
-/// The four group factors of a tune_value output.
-pub fn group_factors(output: &Value) -> Result<Value, TuneError> {
-    let g = output.get("group_factors").and_then(Value::as_object).ok_or_else(|| TuneError::BadOutput("no group_factors object".into()))?;
-    let mut out = Map::new();
-    for group in crate::model::Group::ALL {
-        let x = g.get(group.name()).and_then(Value::as_f64).filter(|x| x.is_finite() && *x > 0.0);
-        let x = x.ok_or_else(|| TuneError::BadOutput(format!("group_factors.{} is not a positive number", group.name())))?;
-        out.insert(group.name().into(), json!(x));
+/// The four group factors of a tuning report, checked: each a positive number.
+pub fn group_factors(output: &TuningReport) -> Result<Value, TuneError> {
+    let g = &output.group_factors;
+    for (name, x) in [("knee_flexors", g.knee_flexors), ("knee_extensors", g.knee_extensors), ("hip_abductors", g.hip_abductors), ("hip_adductors", g.hip_adductors)] {
+        if !(x.is_finite() && x > 0.0) {
+            return Err(TuneError::BadOutput(format!("group_factors.{name} is not a positive number: {x}")));
+        }
     }
-    Ok(Value::Object(out))
+    Ok(serde_json::to_value(g).expect("group factors serialise"))
 }
 
 /// Tunes one subject from its newest session and stores a new profile version.
@@ -131,12 +145,13 @@ fn tune_loaded(
             }
         }
     }
-    let output = tuner(&tune_input(subject, session)).map_err(|error| TuneError::Refused { session_id: session.id, error })?;
+    let refused = |error| TuneError::Refused { session_id: session.id, error };
+    let output = tuner(&tune_input(subject, session).map_err(refused)?).map_err(refused)?;
     let profile = NewProfile {
         session_ids: vec![session.id],
         basis_session_id: session.id,
         group_factors: group_factors(&output)?,
-        tuning: output,
+        tuning: serde_json::to_value(&output).expect("a tuning report serialises"),
         tuning_run_id: run_id,
     };
     Ok(store.insert_profile(subject_id, &profile, only_if_stale)?)
@@ -221,13 +236,14 @@ fn run_one(store: &dyn Store, tuner: &Tuner, run_id: i64, subject_id: i64) -> Re
 mod tests {
     use super::*;
     use crate::store::sqlite::SqliteStore;
+    use serde_json::json;
     use crate::store::{Anthropometry, NewSubject};
     use std::sync::atomic::{AtomicUsize, Ordering};
 
-    fn fake_tuner(input: &Value) -> Result<Value, FieldError> {
-        let k = input["mvc_forces_N"]["knee_extension"].as_f64().unwrap_or(1.0) / 1000.0;
-        Ok(json!({"channels": [], "warnings": [], "group_factors": {
-            "knee_flexors": k, "knee_extensors": k, "hip_abductors": k, "hip_adductors": k}}))
+    fn fake_tuner(input: &TuningRequest) -> Result<TuningReport, FieldError> {
+        let k = input.mvc_forces_N.knee_extension.unwrap_or(1.0) / 1000.0;
+        let group_factors = crate::tuning::TunedGroupFactors { knee_flexors: k, knee_extensors: k, hip_abductors: k, hip_adductors: k };
+        Ok(TuningReport { channels: vec![], group_factors, warnings: vec![] })
     }
 
     fn setup(n: usize) -> (SqliteStore, Vec<i64>, std::path::PathBuf) {
@@ -257,7 +273,7 @@ mod tests {
         // First run: the process dies at the fourth subject (a panic here, SIGKILL in
         // tests/service_cli.rs); nothing is recorded for the subjects it did not finish.
         let calls = AtomicUsize::new(0);
-        let crashing = |v: &Value| {
+        let crashing = |v: &TuningRequest| {
             if calls.fetch_add(1, Ordering::SeqCst) >= 3 {
                 panic!("simulated crash");
             }
@@ -283,8 +299,8 @@ mod tests {
     }
 
     /// The tuning rule the real engine applies to mass, enough to fail one subject.
-    fn mass_checking_tuner(input: &Value) -> Result<Value, FieldError> {
-        let m = input["anthropometry"]["mass_kg"].as_f64().unwrap();
+    fn mass_checking_tuner(input: &TuningRequest) -> Result<TuningReport, FieldError> {
+        let m = input.anthropometry.mass_kg;
         if !(20.0..=300.0).contains(&m) {
             return Err(FieldError::new("anthropometry.mass_kg", format!("{m} kg is outside 20 to 300 kg")));
         }

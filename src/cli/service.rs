@@ -86,7 +86,7 @@ pub fn retune(db: &Path) -> Result<String, String> {
         println!("subject {}: held back since {since}: {reason}; re-tuned when its data change", s.subject_id);
     }
     let _ = std::io::stdout().flush();
-    let tuner = |v: &Value| crate::tuning::tune_value(&model, v);
+    let tuner = |v: &crate::tuning::TuningRequest| crate::tuning::tune_request(&model, v);
     let done = tuning::execute_run(&store, &tuner, run.id, &mut |done, total, s| {
         match (&s.profile_id, &s.error) {
             (Some(p), _) => println!("[{done}/{total}] subject {}: {} (profile {p})", s.subject_id, s.status),

@@ -430,6 +430,11 @@ pub fn to_json(r: &TuningResult) -> Value {
     serde_json::to_value(TuningReport::new(r)).expect("a tuning report serialises")
 }
 
+/// A tuning request to its report: the engine the CLI and the service call.
+pub fn tune_request(model: &Model, req: &TuningRequest) -> Result<TuningReport, FieldError> {
+    Ok(TuningReport::new(&tune(model, &req.checked()?)?))
+}
+
 /// Tuning input (a subjects/ file's shape) to `{"channels":[...],"group_factors":{...},"warnings":[...]}`.
 pub fn tune_value(model: &Model, input: &Value) -> Result<Value, FieldError> {
     let parsed = parse_input(input)?;

@@ -71,6 +71,7 @@ pub fn test_app_with(engine: legforce::api::Engine) -> TestApp {
 pub fn standin_engine() -> legforce::api::Engine {
     use legforce::input::FieldError;
     use legforce::tasks::{Prediction, PredictionRequest};
+    use legforce::tuning::{TuningReport, TuningRequest};
     fn predict(_: &Model, req: &PredictionRequest) -> Result<Prediction, FieldError> {
         let c = req.common();
         let mass = c.subject.as_ref().map(|s| s.mass_kg).ok_or_else(|| FieldError::new("subject.mass_kg", "is required"))?;
@@ -82,13 +83,13 @@ pub fn standin_engine() -> legforce::api::Engine {
             "solver": {"status": "Solved", "iterations": 12, "solve_time_us": 80, "geometry_time_us": 8, "stages": []}}))
         .expect("the stand-in prediction has the response's shape"))
     }
-    fn tune(_: &Model, input: &Value) -> Result<Value, FieldError> {
-        let k = input.pointer("/mvc_forces_N/knee_extension").and_then(Value::as_f64).ok_or_else(|| FieldError::new("mvc_forces_N", "is required"))?;
-        let n = input["conditions"].as_array().map_or(0, Vec::len) as f64;
-        let f = k / 1000.0 + n / 100.0;
-        Ok(json!({"channels": [{"channel": "RF", "trial": "knee_extension", "measured_activation": 1.0, "model_activation": f, "ratio": f,
+    fn tune(_: &Model, input: &TuningRequest) -> Result<TuningReport, FieldError> {
+        let k = input.mvc_forces_N.knee_extension.ok_or_else(|| FieldError::new("mvc_forces_N", "is required"))?;
+        let f = k / 1000.0 + input.conditions.len() as f64 / 100.0;
+        Ok(serde_json::from_value(json!({"channels": [{"channel": "RF", "trial": "knee_extension", "measured_activation": 1.0, "model_activation": f, "ratio": f,
                 "group": "knee_extensors", "beta": f, "at_max_level": true, "used": true, "muscle_activations": {"RectusFemoris": f}}],
             "group_factors": {"knee_flexors": f, "knee_extensors": f, "hip_abductors": f, "hip_adductors": f}, "warnings": []}))
+        .expect("the stand-in report has the report's shape"))
     }
     legforce::api::Engine { predict, tune }
 }

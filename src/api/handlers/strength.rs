@@ -42,7 +42,7 @@ pub async fn tune_subject(_: WriteAccess, State(app): State<AppState>, Path(id):
     let tune = app.engine.tune;
     let profile = app
         .cpu(move |model| {
-            let tuner = |v: &Value| {
+            let tuner = |v: &TuningRequest| {
                 let t = Instant::now();
                 let out = tune(model, v);
                 metrics.observe_tuning(t.elapsed().as_secs_f64());
@@ -100,13 +100,14 @@ pub async fn version(_: ReadAccess, State(app): State<AppState>, Path((id, v)): 
 #[utoipa::path(post, path = "/v1/strength-tuning", tag = "strength", request_body = TuningRequest,
     responses((status = 200, description = "Per-channel comparison and group factors", body = TuningReport)),
     security(("bearer" = ["read"])))]
-pub async fn tune_inline(_: ReadAccess, State(app): State<AppState>, JsonBody(body): JsonBody) -> Result<Json<Value>, ApiError> {
+pub async fn tune_inline(_: ReadAccess, State(app): State<AppState>, JsonBody(body): JsonBody) -> Result<Json<TuningReport>, ApiError> {
+    let req: TuningRequest = crate::api::dto::from_value(body)?;
     let metrics = app.metrics.clone();
     let tune = app.engine.tune;
     let out = app
         .cpu(move |model| {
             let t = Instant::now();
-            let out = tune(model, &body);
+            let out = tune(model, &req);
             metrics.observe_tuning(t.elapsed().as_secs_f64());
             out
         })

@@ -27,7 +27,7 @@ pub async fn create(_: AdminAccess, State(app): State<AppState>) -> Result<impl 
         let tune = bg.engine.tune;
         let result = bg
             .cpu(move |model| {
-                let tuner = |v: &Value| {
+                let tuner = |v: &crate::tuning::TuningRequest| {
                     let t = std::time::Instant::now();
                     let out = tune(model, v);
                     metrics.observe_tuning(t.elapsed().as_secs_f64());
