@@ -13,12 +13,15 @@ info:
     name: MIT
     identifier: MIT
   version: 1.0.0
+servers:
+- url: http://127.0.0.1:8080
+  description: 'The local default: `legforce serve` listens on 127.0.0.1:8080 unless `--addr` says otherwise'
 paths:
   /healthz:
     get:
       tags:
       - health
-      summary: 'Liveness: the process answers.'
+      summary: 'Liveness: the process answers'
       operationId: health_healthz
       responses:
         '200':
@@ -33,11 +36,13 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+      security: []
   /metrics:
     get:
       tags:
       - health
-      summary: |-
+      summary: Prometheus text exposition
+      description: |-
         Prometheus text exposition: `legforce_http_requests_total{method,route,status}`,
         `legforce_http_request_duration_seconds` (histogram by method and route),
         `legforce_solve_seconds` (solver time of predictions), `legforce_tuning_seconds`.
@@ -80,7 +85,7 @@ paths:
     get:
       tags:
       - health
-      summary: 'Readiness: the database answers a query.'
+      summary: 'Readiness: the database answers a query'
       operationId: health_readyz
       responses:
         '200':
@@ -101,11 +106,13 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+      security: []
   /v1/model:
     get:
       tags:
       - model
-      summary: |-
+      summary: The model's muscles, coordinates and sign conventions
+      description: |-
         The model's 35 muscles (Table A1: group, strength, PCSA, pennation), its six leg
         coordinates with their ranges, and the API's units and sign conventions. Open without a token.
       operationId: model_get
@@ -128,11 +135,13 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+      security: []
   /v1/predictions:
     post:
       tags:
       - predictions
-      summary: |-
+      summary: Muscle forces for one braking or bracing posture
+      description: |-
         Muscle forces for one braking or bracing posture: predict_value's request, or
         `subject_id` with `"profile": "current"` (or a version number) in place of
         `subject` and `strength`; then the answer also has
@@ -206,7 +215,8 @@ paths:
     post:
       tags:
       - predictions
-      summary: |-
+      summary: Up to 1000 predictions in one call
+      description: |-
         Up to 1000 predictions in one call. Always 200 when the envelope is valid: each
         result carries the status and body the single endpoint would have answered, in
         request order; a bad item fails only itself.
@@ -279,7 +289,8 @@ paths:
     post:
       tags:
       - strength
-      summary: |-
+      summary: Tunes strength from inline data and answers the result
+      description: |-
         Tunes strength from inline data (a subjects/ file's shape) and answers the result;
         nothing is stored.
       operationId: strength_tune_inline
@@ -287,7 +298,7 @@ paths:
         content:
           application/json:
             schema:
-              $ref: '#/components/schemas/TuningInput'
+              $ref: '#/components/schemas/TuningRequest'
         required: true
       responses:
         '200':
@@ -351,7 +362,8 @@ paths:
     get:
       tags:
       - subjects
-      summary: Lists subjects by id, `limit` (default 100, at most 1000) per page.
+      summary: Lists subjects
+      description: Lists subjects by id, `limit` (default 100, at most 1000) per page.
       operationId: subjects_list
       parameters:
       - name: limit
@@ -412,7 +424,8 @@ paths:
     post:
       tags:
       - subjects
-      summary: Creates a subject. Segment lengths must be 0.5..2 times the model's baseline.
+      summary: Creates a subject
+      description: Creates a subject. Segment lengths must be 0.5..2 times the model's baseline.
       operationId: subjects_create
       requestBody:
         content:
@@ -482,6 +495,7 @@ paths:
     get:
       tags:
       - subjects
+      summary: One subject
       operationId: subjects_get
       parameters:
       - name: subject_id
@@ -533,7 +547,8 @@ paths:
     put:
       tags:
       - subjects
-      summary: |-
+      summary: Replaces the subject's name, label and anthropometry
+      description: |-
         Replaces the subject's name, label and anthropometry. Stored sessions and
         profiles are kept; predictions use the new anthropometry from now on.
       operationId: subjects_update
@@ -617,7 +632,7 @@ paths:
     delete:
       tags:
       - subjects
-      summary: Deletes the subject with its sessions and strength profiles.
+      summary: Deletes the subject with its sessions and strength profiles
       operationId: subjects_delete
       parameters:
       - name: subject_id
@@ -666,7 +681,8 @@ paths:
     post:
       tags:
       - sessions
-      summary: |-
+      summary: Processes raw EMG recordings into a session
+      description: |-
         Processes raw EMG recordings (C3D or CSV) into a session and stores it with its
         provenance. The manifest must record all six MVC tests (a session needs every
         MVC force); each condition it records needs its entry in `trials`. The body may be
@@ -762,6 +778,7 @@ paths:
     get:
       tags:
       - sessions
+      summary: Lists a subject's sessions
       operationId: sessions_list
       parameters:
       - name: subject_id
@@ -834,7 +851,8 @@ paths:
     post:
       tags:
       - sessions
-      summary: |-
+      summary: Stores a measurement session
+      description: |-
         Stores a measurement session (immutable once stored). With an `Idempotency-Key`
         header, a retry with the same key and body answers the stored session again
         (201, header `Idempotent-Replayed: true`) and stores nothing new; the same key with
@@ -930,6 +948,7 @@ paths:
     get:
       tags:
       - sessions
+      summary: One session
       operationId: sessions_get
       parameters:
       - name: subject_id
@@ -988,7 +1007,8 @@ paths:
     get:
       tags:
       - strength
-      summary: The subject's profile versions, oldest first (the cursor is a version number).
+      summary: The subject's profile versions, oldest first
+      description: The subject's profile versions, oldest first (the cursor is a version number).
       operationId: strength_list
       parameters:
       - name: subject_id
@@ -1062,7 +1082,7 @@ paths:
     get:
       tags:
       - strength
-      summary: The newest profile version; 404 when the subject has none.
+      summary: The newest profile version; 404 when the subject has none
       operationId: strength_current
       parameters:
       - name: subject_id
@@ -1115,7 +1135,7 @@ paths:
     get:
       tags:
       - strength
-      summary: One profile version.
+      summary: One profile version
       operationId: strength_version
       parameters:
       - name: subject_id
@@ -1174,7 +1194,8 @@ paths:
     post:
       tags:
       - strength
-      summary: |-
+      summary: Tunes a subject's strength into a new profile version
+      description: |-
         Tunes the subject's strength from its anthropometry and newest session (the most
         recently stored) and stores the result as a new profile version; earlier versions
         are kept. No request body. 409 when the subject has no session.
@@ -1242,7 +1263,8 @@ paths:
     post:
       tags:
       - tuning runs
-      summary: |-
+      summary: Starts a tuning run over subjects with newer sessions
+      description: |-
         Starts a tuning run over every subject with a session newer than its current
         profile; the run goes on in the background (202; poll the Location). Each subject's
         profile commits on its own.
@@ -1285,7 +1307,7 @@ paths:
     get:
       tags:
       - tuning runs
-      summary: A run's status, progress and per-subject outcome.
+      summary: A run's status, progress and per-subject outcome
       operationId: tuning_runs_get
       parameters:
       - name: run_id
@@ -1336,11 +1358,12 @@ paths:
         - read
 components:
   schemas:
-    AnthropometryDto:
+    Anthropometry:
       type: object
       description: |-
-        Anthropometry as the model scales to it. Segment lengths are distances between
-        joint centres and must be 0.5..2 times the model's baseline (16.7, 39.58, 43.0 cm).
+        A subject's anthropometry, as the model scales to it: body mass, stature and
+        the three distances between joint centres (the study's Table 3-4), cm. The
+        segments must lie within 0.5 to 2 times the model's baseline (16.7, 39.58 and 43.0 cm).
       required:
       - mass_kg
       - stature_cm
@@ -1351,37 +1374,44 @@ components:
         femur_cm:
           type: number
           format: double
-          description: Hip to knee joint centre, cm.
+          description: Hip joint centre to knee joint centre, cm (19.79 to 79.16).
           example: 42.8
           maximum: 79.16
           minimum: 19.79
         hip_to_hip_cm:
           type: number
           format: double
-          description: Inter H-point (hip joint centre) distance, cm.
+          description: Hip joint centre to hip joint centre (inter H-point distance), cm (8.35 to 33.4).
           example: 16.7
           maximum: 33.4
           minimum: 8.35
         leg_cm:
           type: number
           format: double
-          description: Knee to ankle joint centre, cm.
+          description: Knee joint centre to ankle joint centre, cm (21.5 to 86).
           example: 41.2
           maximum: 86
           minimum: 21.5
         mass_kg:
           type: number
           format: double
-          description: Body mass, kg (> 0).
+          description: Body mass, kg (20 to 300).
           example: 74.4
-          exclusiveMinimum: 0
+          maximum: 300
+          minimum: 20
         stature_cm:
           type: number
           format: double
-          description: Standing height, cm (> 0).
+          description: Standing height, cm (100 to 250).
           example: 178.4
-          exclusiveMinimum: 0
+          maximum: 250
+          minimum: 100
       additionalProperties: false
+    BatchBody:
+      oneOf:
+      - $ref: '#/components/schemas/Prediction'
+      - $ref: '#/components/schemas/Problem'
+      description: A Prediction (status 200) or a Problem (any other status).
     BatchItem:
       type: object
       description: 'One batch item: the status and body the single-request endpoint would answer.'
@@ -1390,8 +1420,7 @@ components:
       - body
       properties:
         body:
-          type: object
-          description: A Prediction (status 200) or a Problem.
+          $ref: '#/components/schemas/BatchBody'
         status:
           type: integer
           format: int32
@@ -1418,6 +1447,188 @@ components:
           type: array
           items:
             $ref: '#/components/schemas/BatchItem'
+    Bounds:
+      type: object
+      description: Activation bounds per leg, per Table A1 muscle.
+      properties:
+        left:
+          type:
+          - object
+          - 'null'
+          description: 'Per Table A1 muscle: its activation bounds.'
+          additionalProperties:
+            type: object
+            description: Activation bounds of one muscle, dimensionless (force over strength).
+            properties:
+              lower:
+                type:
+                - number
+                - 'null'
+                format: double
+                description: Lower bound, at least 0 (default 0).
+                maximum: 100
+                minimum: 0
+              upper:
+                type:
+                - number
+                - 'null'
+                format: double
+                description: Upper bound, at least the lower (default none).
+                maximum: 100
+                minimum: 0
+            additionalProperties: false
+          propertyNames:
+            type: string
+            enum:
+            - Soleus
+            - Gastrocnemius
+            - FlexorDigitorumLongus
+            - FlexorHallucisLongus
+            - TibialisPosterior
+            - PeroneusBrevis
+            - TibialisAnterior
+            - ExtensorDigitorumLongus
+            - ExtensorHallucisLongus
+            - Sartorius
+            - Gracilis
+            - VastusLateralis
+            - VastusMedialis
+            - VastusIntermedius
+            - RectusFemoris
+            - Semitendinosus
+            - Semimembranosus
+            - BicepsFemorisCaputLongum
+            - BicepsFemorisCaputBreve
+            - Iliopsoas
+            - AdductorLongus
+            - AdductorMagnus1
+            - AdductorMagnus2
+            - AdductorMagnus3
+            - GluteusMinimus1
+            - GluteusMinimus2
+            - GluteusMinimus3
+            - GluteusMedius1
+            - GluteusMedius2
+            - GluteusMedius3
+            - GluteusMaximus1
+            - GluteusMaximus2
+            - GluteusMaximus3
+            - TensorFasciaeLatae
+            - Piriformis
+        right:
+          type:
+          - object
+          - 'null'
+          description: 'Per Table A1 muscle: its activation bounds.'
+          additionalProperties:
+            type: object
+            description: Activation bounds of one muscle, dimensionless (force over strength).
+            properties:
+              lower:
+                type:
+                - number
+                - 'null'
+                format: double
+                description: Lower bound, at least 0 (default 0).
+                maximum: 100
+                minimum: 0
+              upper:
+                type:
+                - number
+                - 'null'
+                format: double
+                description: Upper bound, at least the lower (default none).
+                maximum: 100
+                minimum: 0
+            additionalProperties: false
+          propertyNames:
+            type: string
+            enum:
+            - Soleus
+            - Gastrocnemius
+            - FlexorDigitorumLongus
+            - FlexorHallucisLongus
+            - TibialisPosterior
+            - PeroneusBrevis
+            - TibialisAnterior
+            - ExtensorDigitorumLongus
+            - ExtensorHallucisLongus
+            - Sartorius
+            - Gracilis
+            - VastusLateralis
+            - VastusMedialis
+            - VastusIntermedius
+            - RectusFemoris
+            - Semitendinosus
+            - Semimembranosus
+            - BicepsFemorisCaputLongum
+            - BicepsFemorisCaputBreve
+            - Iliopsoas
+            - AdductorLongus
+            - AdductorMagnus1
+            - AdductorMagnus2
+            - AdductorMagnus3
+            - GluteusMinimus1
+            - GluteusMinimus2
+            - GluteusMinimus3
+            - GluteusMedius1
+            - GluteusMedius2
+            - GluteusMedius3
+            - GluteusMaximus1
+            - GluteusMaximus2
+            - GluteusMaximus3
+            - TensorFasciaeLatae
+            - Piriformis
+      additionalProperties: false
+    Coordinate:
+      type: string
+      description: One of the six leg coordinates (OpenSim names, side suffix left off).
+      enum:
+      - hip_flexion
+      - hip_adduction
+      - hip_rotation
+      - knee_angle
+      - ankle_angle
+      - subtalar_angle
+    CoordinateValues:
+      type: object
+      description: A value per leg coordinate (OpenSim names and signs).
+      required:
+      - hip_flexion
+      - hip_adduction
+      - hip_rotation
+      - knee_angle
+      - ankle_angle
+      - subtalar_angle
+      properties:
+        ankle_angle:
+          type: number
+          format: double
+        hip_adduction:
+          type: number
+          format: double
+        hip_flexion:
+          type: number
+          format: double
+        hip_rotation:
+          type: number
+          format: double
+        knee_angle:
+          type: number
+          format: double
+        subtalar_angle:
+          type: number
+          format: double
+    CriterionName:
+      type: string
+      description: |-
+        The recruitment criterion: min/max (the study's), min/max lexicographic
+        (min/max repeated on the muscles below the top level), or the sum of
+        activations to the `power` (2 or 3).
+      enum:
+      - minmax
+      - minmax_lexicographic
+      - polynomial
     EmgManifestDto:
       type: object
       description: 'The EMG manifest (docs/emg.md): the session date, what each analog label is, and the recordings.'
@@ -1467,6 +1678,30 @@ components:
           description: 'A test name: an MVC test or a condition.'
           example: knee_extension
           pattern: ^(knee_extension|knee_flexion|hip_extension|hip_flexion|hip_abduction|hip_adduction|(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90))$
+      additionalProperties: false
+    EmgMaxEntry:
+      type: object
+      description: 'A channel''s maximum: the trial (a test name, or the Appendix D label) and the activation.'
+      properties:
+        activation:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Measured activation there, above 0 and at most 1.
+          maximum: 1
+          exclusiveMinimum: 0
+        test:
+          type:
+          - string
+          - 'null'
+          description: Test name, e.g. knee_extension or one_foot_braking_max_90; takes precedence over `trial`.
+          example: knee_extension
+        trial:
+          type:
+          - string
+          - 'null'
+          description: Appendix D's "Trial" label, e.g. "knee 90 Max. (one-foot)".
       additionalProperties: false
     EmgProcessing:
       type: object
@@ -1597,27 +1832,53 @@ components:
           type: string
         reason:
           type: string
-    GroupFactors:
-      type: object
-      description: 'Strength factors per Table 4-1 group: each multiplies the group''s Table A1 strengths.'
-      required:
+    Group:
+      type: string
+      description: Table 4-1's strength groups.
+      enum:
       - knee_flexors
       - knee_extensors
       - hip_abductors
       - hip_adductors
+    GroupFactors:
+      type: object
+      description: |-
+        Strength factors per Table 4-1 group; each multiplies the Table A1 strengths of
+        its group's muscles. An absent group keeps factor 1. Above 0, at most 10.
       properties:
         hip_abductors:
-          type: number
+          type:
+          - number
+          - 'null'
           format: double
+          example: 0.554
+          maximum: 10
+          exclusiveMinimum: 0
         hip_adductors:
-          type: number
+          type:
+          - number
+          - 'null'
           format: double
+          example: 0.593
+          maximum: 10
+          exclusiveMinimum: 0
         knee_extensors:
-          type: number
+          type:
+          - number
+          - 'null'
           format: double
+          example: 0.561
+          maximum: 10
+          exclusiveMinimum: 0
         knee_flexors:
-          type: number
+          type:
+          - number
+          - 'null'
           format: double
+          example: 0.6225
+          maximum: 10
+          exclusiveMinimum: 0
+      additionalProperties: false
     Health:
       type: object
       required:
@@ -1626,34 +1887,139 @@ components:
         status:
           type: string
           example: ok
-    InlinePrediction:
+    LoadBody:
+      type: string
+      description: A body of a leg that a load can act on.
+      enum:
+      - femur
+      - tibia
+      - talus
+      - calcn
+      - toes
+    LoadCaseRequest:
       type: object
+      description: |-
+        A generic load case: loads at named body points of either leg, the pelvis
+        upright (tilted by `pelvis_tilt_deg`), the legs given a posture or a load solved.
       required:
-      - subject
-      - strength
-      - task
+      - loads
       - posture
-      - pedal
       properties:
+        bounds:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/Bounds'
         criterion:
+          $ref: '#/components/schemas/CriterionName'
+        gravity:
           type:
-          - string
+          - boolean
           - 'null'
-          description: Recruitment criterion, e.g. "minmax".
-          example: minmax
-        pedal:
-          $ref: '#/components/schemas/PedalDto'
+        loads:
+          type: array
+          items:
+            $ref: '#/components/schemas/LoadInput'
+          description: The external loads; may be empty (then the legs in `posture` hold their own weight).
+        pelvis_tilt_deg:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Pelvis tilt about world Z from upright, degrees (default 0; -90 to 90).
+          maximum: 90
+          minimum: -90
         posture:
-          type: object
-          description: '`{"convention":"seed","hip_flexion":..,"hip_abduction":..,"knee":..,"ankle":..}`, degrees.'
+          $ref: '#/components/schemas/Posture'
+          description: 'The legs solved: those in a model posture and those loaded.'
+        power:
+          type:
+          - integer
+          - 'null'
+          format: int32
+          maximum: 3
+          minimum: 2
+        profile:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/ProfileSelector'
         strength:
-          $ref: '#/components/schemas/StrengthInput'
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/Strength'
         subject:
-          $ref: '#/components/schemas/AnthropometryDto'
-        task:
-          type: string
-          description: one_foot_braking or two_foot_bracing.
-          example: one_foot_braking
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/Anthropometry'
+        subject_id:
+          type:
+          - integer
+          - 'null'
+          format: int64
+          minimum: 1
+        supports:
+          type:
+          - array
+          - 'null'
+          items:
+            $ref: '#/components/schemas/Coordinate'
+          description: Coordinates held by free reactions (default hip_adduction and hip_rotation).
+          uniqueItems: true
+      additionalProperties: false
+    LoadInput:
+      type: object
+      description: |-
+        An external load on a body of one leg: a force through a point of the body
+        and a moment, both in the world frame (X forward, Y up, Z to the right), the
+        point in the body's own frame (OpenSim's), m.
+      required:
+      - side
+      - body
+      - point_m
+      properties:
+        body:
+          $ref: '#/components/schemas/LoadBody'
+        force_N:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: Force, world frame, N (magnitude at most 20 kN). Default zero.
+          example:
+          - -600.0
+          - 350.0
+          - 0.0
+        moment_Nm:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: Moment, world frame, N m (magnitude at most 5 kN m). Default zero.
+          example:
+          - 0.0
+          - 0.0
+          - 30.0
+        point_m:
+          type: array
+          items:
+            type: number
+            format: double
+          description: 'Point of application in the body frame, m: within 1 m of the body origin.'
+          example:
+          - 0.12
+          - -0.01
+          - 0.0
+        side:
+          $ref: '#/components/schemas/Side'
+      additionalProperties: false
+    ModelConvention:
+      type: string
+      description: The `convention` tag of a posture in the model's coordinates.
+      enum:
+      - model
     ModelCoordinate:
       type: object
       required:
@@ -1720,8 +2086,145 @@ components:
           type: number
           format: double
           description: Table A1 strength (maximum isometric force), N.
+    ModelPosture:
+      type: object
+      description: |-
+        A leg's six coordinates in OpenSim's convention, degrees: hip flexion positive,
+        adduction positive, knee_angle negative in flexion (0 straight), ankle_angle
+        positive in dorsiflexion. Each within the model's range (GET /v1/model).
+      required:
+      - hip_flexion
+      - hip_adduction
+      - hip_rotation
+      - knee_angle
+      - ankle_angle
+      - subtalar_angle
+      properties:
+        ankle_angle:
+          type: number
+          format: double
+          example: 10.0
+          maximum: 90
+          minimum: -90
+        hip_adduction:
+          type: number
+          format: double
+          example: -5.0
+          maximum: 120
+          minimum: -120
+        hip_flexion:
+          type: number
+          format: double
+          example: 60.0
+          maximum: 120
+          minimum: -120
+        hip_rotation:
+          type: number
+          format: double
+          example: 0.0
+          maximum: 120
+          minimum: -120
+        knee_angle:
+          type: number
+          format: double
+          example: -40.0
+          maximum: 10
+          minimum: -120
+        subtalar_angle:
+          type: number
+          format: double
+          example: 0.0
+          maximum: 90
+          minimum: -90
+      additionalProperties: false
+    ModelPostures:
+      type: object
+      description: |-
+        Postures in the model's coordinates, per leg: `left` may be left out to
+        mirror `right` (the same coordinates), and a leg that is solved must have one.
+      required:
+      - convention
+      properties:
+        convention:
+          $ref: '#/components/schemas/ModelConvention'
+        left:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/ModelPosture'
+        right:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/ModelPosture'
+      additionalProperties: false
+    MomentArmRequest:
+      type: object
+      description: |-
+        Muscle lengths and moment arms of one leg at one or more postures,
+        optionally on the model scaled to the segment lengths.
+      required:
+      - side
+      - postures
+      properties:
+        postures:
+          type: array
+          items:
+            $ref: '#/components/schemas/PostureItem'
+          minItems: 1
+        segment_lengths:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/SegmentLengthsInput'
+            description: 'Absent: the unscaled model.'
+        side:
+          $ref: '#/components/schemas/Side'
+      additionalProperties: false
+    MomentArmResponse:
+      type: object
+      required:
+      - muscles
+      - coordinates
+      - results
+      properties:
+        coordinates:
+          type: array
+          items:
+            type: string
+          description: The six coordinates, in order.
+        muscles:
+          type: array
+          items:
+            type: string
+          description: The 35 Table A1 muscles, in order.
+        results:
+          type: array
+          items:
+            $ref: '#/components/schemas/MomentArmResult'
+          description: One per posture, in the request's order.
+    MomentArmResult:
+      type: object
+      description: One posture's geometry, muscles in Table A1 order.
+      required:
+      - length_m
+      - moment_arm_m
+      properties:
+        length_m:
+          type: object
+          description: 'Per muscle: the muscle-tendon path length, m.'
+          additionalProperties:
+            type: number
+            format: double
+          propertyNames:
+            type: string
+        moment_arm_m:
+          type: object
+          description: 'Per muscle, per coordinate: the moment arm, m.'
+          additionalProperties:
+            $ref: '#/components/schemas/CoordinateValues'
+          propertyNames:
+            type: string
     MuscleForce:
       type: object
+      description: One muscle of one leg.
       required:
       - name
       - side
@@ -1734,16 +2237,16 @@ components:
         activation:
           type: number
           format: double
-          description: force / strength, 0..1 within strength.
+          description: 'Force over strength, dimensionless: within strength at 1 or below.'
         force_N:
           type: number
           format: double
           description: Muscle force, N (>= 0).
         group:
-          type:
-          - string
-          - 'null'
-          description: 'Table 4-1 strength group (null: Piriformis).'
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/Group'
+            description: 'Table 4-1 strength group (null: Piriformis, in none).'
         length_m:
           type: number
           format: double
@@ -1754,56 +2257,117 @@ components:
           description: Muscle mass at the posture, 1056 kg/m^3 x PCSA x cos(pennation) x length, kg.
         name:
           type: string
+          description: Table A1 name.
           example: Soleus
         side:
-          type: string
-          description: right or left.
+          $ref: '#/components/schemas/Side'
         strength_N:
           type: number
           format: double
-          description: The strength used (Table A1 times the group factor), N.
-    MvcForcesDto:
+          description: The strength used (Table A1 times the strength factors), N.
+    MvcForces:
       type: object
-      description: Peak force of each isometric MVC test, N (>= 0).
+      description: 'Table 3-5: peak force of each isometric MVC test, N (0 to 10000).'
       required:
-      - knee_extension
       - knee_flexion
-      - hip_extension
+      - knee_extension
       - hip_flexion
+      - hip_extension
       - hip_abduction
       - hip_adduction
       properties:
         hip_abduction:
           type: number
           format: double
+          example: 228.0
+          maximum: 10000
           minimum: 0
         hip_adduction:
           type: number
           format: double
+          example: 268.0
+          maximum: 10000
           minimum: 0
         hip_extension:
           type: number
           format: double
+          example: 553.0
+          maximum: 10000
           minimum: 0
         hip_flexion:
           type: number
           format: double
+          example: 262.0
+          maximum: 10000
           minimum: 0
         knee_extension:
           type: number
           format: double
+          example: 645.0
+          maximum: 10000
           minimum: 0
         knee_flexion:
           type: number
           format: double
+          example: 301.0
+          maximum: 10000
           minimum: 0
       additionalProperties: false
-    PedalDto:
+    MvcForcesGiven:
+      type: object
+      description: MVC peak forces, N, each optional.
+      properties:
+        hip_abduction:
+          type:
+          - number
+          - 'null'
+          format: double
+          maximum: 10000
+          minimum: 0
+        hip_adduction:
+          type:
+          - number
+          - 'null'
+          format: double
+          maximum: 10000
+          minimum: 0
+        hip_extension:
+          type:
+          - number
+          - 'null'
+          format: double
+          maximum: 10000
+          minimum: 0
+        hip_flexion:
+          type:
+          - number
+          - 'null'
+          format: double
+          maximum: 10000
+          minimum: 0
+        knee_extension:
+          type:
+          - number
+          - 'null'
+          format: double
+          maximum: 10000
+          minimum: 0
+        knee_flexion:
+          type:
+          - number
+          - 'null'
+          format: double
+          maximum: 10000
+          minimum: 0
+      additionalProperties: false
+    Pedal:
       type: object
       description: |-
-        Foot-plate loads, as the study's Appendix C prints them: X force (fore-aft) and
-        Y force (vertical) in N, >= 0; torque about the plate's Z axis at the foot centre,
-        N·m, may be negative. Two-foot bracing values are the plate totals (both feet).
+        Footplate loads as the study reports them (Appendix C): what the subject
+        exerts on the plate, X forward and Y down, N, and the torque about the
+        plate's Z axis at the foot centre, N m. Both forces are non-negative in this
+        convention (a subject pushes the plate; the study measured no pull), the
+        torque may have either sign. Two-foot bracing values are the plate totals.
       required:
       - force_x_N
       - force_y_N
@@ -1812,60 +2376,370 @@ components:
         force_x_N:
           type: number
           format: double
+          description: Fore-aft force on the plate, N (0 to 10000).
+          example: 603.1
+          maximum: 10000
           minimum: 0
         force_y_N:
           type: number
           format: double
+          description: Downward force on the plate, N (0 to 10000).
+          example: 347.6
+          maximum: 10000
           minimum: 0
         torque_z_Nm:
           type: number
           format: double
+          description: Torque about the plate's Z axis at the foot centre, N m (-2000 to 2000).
+          example: 33.6
+          maximum: 2000
+          minimum: -2000
       additionalProperties: false
+    PerSide_BTreeMap_String_f64:
+      type: object
+      description: A value per leg; a leg not solved is left out.
+      properties:
+        left:
+          type: object
+          additionalProperties:
+            type: number
+            format: double
+          propertyNames:
+            type: string
+        right:
+          type: object
+          additionalProperties:
+            type: number
+            format: double
+          propertyNames:
+            type: string
+    PerSide_CoordinateValues:
+      type: object
+      description: A value per leg; a leg not solved is left out.
+      properties:
+        left:
+          type: object
+          description: A value per leg coordinate (OpenSim names and signs).
+          required:
+          - hip_flexion
+          - hip_adduction
+          - hip_rotation
+          - knee_angle
+          - ankle_angle
+          - subtalar_angle
+          properties:
+            ankle_angle:
+              type: number
+              format: double
+            hip_adduction:
+              type: number
+              format: double
+            hip_flexion:
+              type: number
+              format: double
+            hip_rotation:
+              type: number
+              format: double
+            knee_angle:
+              type: number
+              format: double
+            subtalar_angle:
+              type: number
+              format: double
+        right:
+          type: object
+          description: A value per leg coordinate (OpenSim names and signs).
+          required:
+          - hip_flexion
+          - hip_adduction
+          - hip_rotation
+          - knee_angle
+          - ankle_angle
+          - subtalar_angle
+          properties:
+            ankle_angle:
+              type: number
+              format: double
+            hip_adduction:
+              type: number
+              format: double
+            hip_flexion:
+              type: number
+              format: double
+            hip_rotation:
+              type: number
+              format: double
+            knee_angle:
+              type: number
+              format: double
+            subtalar_angle:
+              type: number
+              format: double
+    PerSide_JointForces:
+      type: object
+      description: A value per leg; a leg not solved is left out.
+      properties:
+        left:
+          type: object
+          description: Forces at the three joints of a leg, [x, y, z], N.
+          required:
+          - hip
+          - knee
+          - ankle
+          properties:
+            ankle:
+              type: array
+              items:
+                type: number
+                format: double
+            hip:
+              type: array
+              items:
+                type: number
+                format: double
+            knee:
+              type: array
+              items:
+                type: number
+                format: double
+        right:
+          type: object
+          description: Forces at the three joints of a leg, [x, y, z], N.
+          required:
+          - hip
+          - knee
+          - ankle
+          properties:
+            ankle:
+              type: array
+              items:
+                type: number
+                format: double
+            hip:
+              type: array
+              items:
+                type: number
+                format: double
+            knee:
+              type: array
+              items:
+                type: number
+                format: double
+    PerSide_ModelPosture:
+      type: object
+      description: A value per leg; a leg not solved is left out.
+      properties:
+        left:
+          type: object
+          description: |-
+            A leg's six coordinates in OpenSim's convention, degrees: hip flexion positive,
+            adduction positive, knee_angle negative in flexion (0 straight), ankle_angle
+            positive in dorsiflexion. Each within the model's range (GET /v1/model).
+          required:
+          - hip_flexion
+          - hip_adduction
+          - hip_rotation
+          - knee_angle
+          - ankle_angle
+          - subtalar_angle
+          properties:
+            ankle_angle:
+              type: number
+              format: double
+              example: 10.0
+              maximum: 90
+              minimum: -90
+            hip_adduction:
+              type: number
+              format: double
+              example: -5.0
+              maximum: 120
+              minimum: -120
+            hip_flexion:
+              type: number
+              format: double
+              example: 60.0
+              maximum: 120
+              minimum: -120
+            hip_rotation:
+              type: number
+              format: double
+              example: 0.0
+              maximum: 120
+              minimum: -120
+            knee_angle:
+              type: number
+              format: double
+              example: -40.0
+              maximum: 10
+              minimum: -120
+            subtalar_angle:
+              type: number
+              format: double
+              example: 0.0
+              maximum: 90
+              minimum: -90
+          additionalProperties: false
+        right:
+          type: object
+          description: |-
+            A leg's six coordinates in OpenSim's convention, degrees: hip flexion positive,
+            adduction positive, knee_angle negative in flexion (0 straight), ankle_angle
+            positive in dorsiflexion. Each within the model's range (GET /v1/model).
+          required:
+          - hip_flexion
+          - hip_adduction
+          - hip_rotation
+          - knee_angle
+          - ankle_angle
+          - subtalar_angle
+          properties:
+            ankle_angle:
+              type: number
+              format: double
+              example: 10.0
+              maximum: 90
+              minimum: -90
+            hip_adduction:
+              type: number
+              format: double
+              example: -5.0
+              maximum: 120
+              minimum: -120
+            hip_flexion:
+              type: number
+              format: double
+              example: 60.0
+              maximum: 120
+              minimum: -120
+            hip_rotation:
+              type: number
+              format: double
+              example: 0.0
+              maximum: 120
+              minimum: -120
+            knee_angle:
+              type: number
+              format: double
+              example: -40.0
+              maximum: 10
+              minimum: -120
+            subtalar_angle:
+              type: number
+              format: double
+              example: 0.0
+              maximum: 90
+              minimum: -90
+          additionalProperties: false
+    PerSide_PlateReactions:
+      type: object
+      description: A value per leg; a leg not solved is left out.
+      properties:
+        left:
+          type: object
+          description: The free footplate reactions of the `"cartesian"` support model.
+          required:
+          - force_z_N
+          - moment_x_Nm
+          - moment_y_Nm
+          properties:
+            force_z_N:
+              type: number
+              format: double
+              description: Lateral force along world Z, N.
+            moment_x_Nm:
+              type: number
+              format: double
+              description: Moment about world X (fore-aft), N m.
+            moment_y_Nm:
+              type: number
+              format: double
+              description: Moment about world Y (vertical), N m.
+        right:
+          type: object
+          description: The free footplate reactions of the `"cartesian"` support model.
+          required:
+          - force_z_N
+          - moment_x_Nm
+          - moment_y_Nm
+          properties:
+            force_z_N:
+              type: number
+              format: double
+              description: Lateral force along world Z, N.
+            moment_x_Nm:
+              type: number
+              format: double
+              description: Moment about world X (fore-aft), N m.
+            moment_y_Nm:
+              type: number
+              format: double
+              description: Moment about world Y (vertical), N m.
+    Posture:
+      oneOf:
+      - $ref: '#/components/schemas/SeedPosture'
+      - $ref: '#/components/schemas/ModelPostures'
+      description: |-
+        A posture: the study's angles (`"convention":"seed"`, one posture for every
+        leg solved) or the model's coordinates per leg (`"convention":"model"`).
+    PostureItem:
+      oneOf:
+      - $ref: '#/components/schemas/ModelPosture'
+      - $ref: '#/components/schemas/SeedPosture'
+      description: |-
+        A posture of the leg: the model's coordinates (no `convention`), or the
+        study's angles with `"convention":"seed"`.
     Prediction:
       type: object
-      description: predict_value's response.
+      description: 'A prediction: the muscle forces of each leg solved, the joint loads, and how the solve went.'
       required:
       - max_activation
       - within_strength
+      - criterion
       - muscles
       - joint_moments_Nm
-      - joint_reactions_N
       - supports_Nm
-      - model_posture_deg
+      - joint_reactions_N
       - muscle_joint_forces_N
-      - criterion
+      - model_posture_deg
       - solver
       properties:
         criterion:
-          type: string
-          description: 'The recruitment criterion used: minmax, minmax_lexicographic, polynomial2 or polynomial3.'
+          $ref: '#/components/schemas/CriterionName'
+          description: The criterion, as the request named it.
         joint_moments_Nm:
-          type: object
-          description: |-
-            Per side, per OpenSim coordinate (hip_flexion, hip_adduction, hip_rotation,
-            knee_angle, ankle_angle, subtalar_angle): the moment the muscles must supply, N·m.
+          $ref: '#/components/schemas/PerSide_CoordinateValues'
+          description: 'Per leg, per coordinate: the moment the muscles supply, N m (OpenSim''s coordinate signs).'
         joint_reactions_N:
-          type: object
-          description: 'Per side, per joint (hip, knee, ankle): reaction force [x, y, z], N.'
+          $ref: '#/components/schemas/PerSide_JointForces'
+          description: 'Per leg: the joint reaction forces (all forces: muscles, loads, weight), N.'
         max_activation:
           type: number
           format: double
-          description: The largest muscle activation (the min/max criterion's beta).
+          description: The largest muscle activation (the min/max criterion's level), dimensionless.
         model_posture_deg:
-          type: object
-          description: The posture as OpenSim coordinates, degrees, per side.
+          $ref: '#/components/schemas/PerSide_ModelPosture'
+          description: 'Per leg: the posture as the model''s coordinates, degrees.'
         muscle_joint_forces_N:
-          type: object
-          description: 'Per side, per joint (hip, knee, ankle): the part of the joint force that muscle tension alone produces [x, y, z], N.'
+          $ref: '#/components/schemas/PerSide_JointForces'
+          description: 'Per leg: the part of the joint forces that muscle tension alone produces, N.'
         muscles:
           type: array
           items:
             $ref: '#/components/schemas/MuscleForce'
+          description: 35 per leg solved, in Table A1 order, right leg first.
         plate_reactions:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/PerSide_PlateReactions'
+            description: 'Per leg: free footplate reactions, when `supports` is "cartesian".'
+        power:
           type:
-          - object
+          - integer
           - 'null'
-          description: 'Per side: free footplate reactions (force_z_N, moment_x_Nm, moment_y_Nm) when `supports` is "cartesian".'
+          format: int32
+          description: The polynomial criterion's power.
+          minimum: 0
         profile_used:
           oneOf:
           - type: 'null'
@@ -1874,29 +2748,35 @@ components:
         solver:
           $ref: '#/components/schemas/SolverInfo'
         subject:
-          type:
-          - object
-          - 'null'
-          description: 'The subject the model was scaled to: mass_kg, stature_cm, segment_lengths_m.'
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/ScaledSubject'
+            description: The subject the model was scaled to, when the request gave one.
         supports_Nm:
-          type: object
-          description: Moments carried by supports rather than muscles, N·m.
+          $ref: '#/components/schemas/PerSide_BTreeMap_String_f64'
+          description: 'Per leg: the moments carried by supports rather than muscles, per supported coordinate, N m.'
         task:
-          type:
-          - string
-          - 'null'
-          description: The task, for task requests.
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/Task'
+            description: The task, for task requests.
         within_strength:
           type: boolean
-          description: Whether every muscle stays within its strength (max_activation <= 1).
+          description: |-
+            Whether every muscle stays within its strength (max_activation <= 1, to 1e-6):
+            false means the strengths given cannot produce the loads in this posture.
     PredictionRequest:
       oneOf:
-      - $ref: '#/components/schemas/InlinePrediction'
-      - $ref: '#/components/schemas/SubjectPrediction'
+      - $ref: '#/components/schemas/TaskRequest'
+      - $ref: '#/components/schemas/LoadCaseRequest'
       description: |-
-        A prediction request: predict_value's own request (`subject` and `strength` inline),
-        or `subject_id` with `profile` in their place (the service substitutes the stored
-        anthropometry and the profile's group factors). predict_value validates the rest.
+        A prediction request: a task request (`task`, with `posture` and `pedal`) or a
+        generic load case (`loads`, with `posture`). Cross-field rules the schema does
+        not state: `subject_id` goes with `profile` and without `subject` and
+        `strength` (service only); `power` only with the polynomial criterion; `bounds`
+        only for legs solved, upper not below lower; a model posture for every leg
+        solved; a posture within the model's coordinate ranges after mapping; load
+        points, forces and moments within their magnitudes.
     Problem:
       type: object
       description: RFC 9457 problem details (`application/problem+json`).
@@ -1950,8 +2830,9 @@ components:
       oneOf:
       - $ref: '#/components/schemas/ProfileName'
       - type: integer
-        format: int64
+        format: int32
         description: A version number, 1 or more.
+        minimum: 0
       description: '"current" or a profile version number (1, 2, ...).'
     ProfileUsed:
       type: object
@@ -1978,12 +2859,17 @@ components:
       - succeeded
       - failed
       - skipped
+      - held
       properties:
         done:
           type: integer
           minimum: 0
         failed:
           type: integer
+          minimum: 0
+        held:
+          type: integer
+          description: Held back, not tuned (an earlier failure on unchanged data); counted in total and done.
           minimum: 0
         skipped:
           type: integer
@@ -2005,6 +2891,11 @@ components:
           type:
           - string
           - 'null'
+        held_since:
+          type:
+          - string
+          - 'null'
+          description: 'For status held: when the failure that holds the subject back happened (RFC 3339).'
         profile_id:
           type:
           - integer
@@ -2012,16 +2903,41 @@ components:
           format: int64
         status:
           type: string
-          description: pending, succeeded, failed or skipped.
+          description: |-
+            pending, succeeded, failed, skipped or held (held back by an earlier failure on
+            unchanged data; `error` is that failure's reason).
         subject_id:
           type: integer
           format: int64
-    SeedPostureDto:
+    ScaledSubject:
+      type: object
+      description: The subject the model was scaled to.
+      required:
+      - mass_kg
+      - stature_cm
+      - segment_lengths_m
+      properties:
+        mass_kg:
+          type: number
+          format: double
+        segment_lengths_m:
+          $ref: '#/components/schemas/SegmentLengths'
+        stature_cm:
+          type: number
+          format: double
+    SeedConvention:
+      type: string
+      description: The `convention` tag of a posture in the study's angles.
+      enum:
+      - seed
+    SeedPosture:
       type: object
       description: |-
-        A posture in the study's ("seed") convention, degrees as the study prints them:
-        hip flexion and abduction angles, the included knee angle (180 = straight) and the
-        ankle angle.
+        A posture in the study's ("seed") convention, degrees as the study prints
+        them (Appendix C, Table 4-3): the hip angle between thigh and torso line,
+        the hip abduction angle, the included knee angle (180 = straight) and the
+        included ankle angle. Ranges are the model's coordinate ranges mapped
+        through the relations above (GET /v1/model).
       required:
       - convention
       - hip_flexion
@@ -2032,28 +2948,101 @@ components:
         ankle:
           type: number
           format: double
-          maximum: 360
+          description: Included shank-foot angle, degrees (0 to 180; 90 = foot square to the shank).
+          example: 88.7
+          maximum: 180
           minimum: 0
         convention:
-          type: string
-          description: Always "seed".
-          example: seed
-          pattern: ^seed$
+          $ref: '#/components/schemas/SeedConvention'
         hip_abduction:
           type: number
           format: double
-          maximum: 360
-          minimum: 0
+          description: Hip abduction angle, degrees (-30 to 210; 90 = thigh straight ahead).
+          example: 94.6
+          maximum: 210
+          minimum: -30
         hip_flexion:
           type: number
           format: double
-          maximum: 360
-          minimum: 0
+          description: Thigh to torso line, degrees (60 to 300).
+          example: 121.5
+          maximum: 300
+          minimum: 60
         knee:
           type: number
           format: double
-          maximum: 360
-          minimum: 0
+          description: Included knee angle, degrees (60 to 190; 180 = straight).
+          example: 144.3
+          maximum: 190
+          minimum: 60
+      additionalProperties: false
+    SegmentLengths:
+      type: object
+      description: |-
+        Hip-joint-centre to hip-joint-centre, hip to knee centre (at knee_angle 0),
+        knee to ankle centre; metres.
+      required:
+      - hip_to_hip_m
+      - femur_m
+      - leg_m
+      properties:
+        femur_m:
+          type: number
+          format: double
+          description: 0.1979 to 0.7916 m.
+          example: 0.3958
+          maximum: 0.7916
+          minimum: 0.1979
+        hip_to_hip_m:
+          type: number
+          format: double
+          description: 0.0835 to 0.334 m.
+          example: 0.167
+          maximum: 0.334
+          minimum: 0.0835
+        leg_m:
+          type: number
+          format: double
+          description: 0.215 to 0.86 m.
+          example: 0.43
+          maximum: 0.86
+          minimum: 0.215
+      additionalProperties: false
+    SegmentLengthsInput:
+      oneOf:
+      - $ref: '#/components/schemas/SegmentLengths'
+      - $ref: '#/components/schemas/SegmentsCm'
+      description: |-
+        Segment lengths in metres (`hip_to_hip_m`, `femur_m`, `leg_m`) or in
+        centimetres (`hip_to_hip_cm`, `femur_cm`, `leg_cm`, as a subject gives them).
+    SegmentsCm:
+      type: object
+      description: |-
+        The three segment lengths between joint centres, cm (the study's Table 3-4),
+        each 0.5 to 2 times the model's baseline (16.7, 39.58 and 43.0 cm).
+      required:
+      - hip_to_hip_cm
+      - femur_cm
+      - leg_cm
+      properties:
+        femur_cm:
+          type: number
+          format: double
+          example: 42.8
+          maximum: 79.16
+          minimum: 19.79
+        hip_to_hip_cm:
+          type: number
+          format: double
+          example: 16.7
+          maximum: 33.4
+          minimum: 8.35
+        leg_cm:
+          type: number
+          format: double
+          example: 41.2
+          maximum: 86
+          minimum: 21.5
       additionalProperties: false
     Session:
       type: object
@@ -2096,7 +3085,7 @@ components:
           type: integer
           format: int64
         mvc_forces_N:
-          $ref: '#/components/schemas/MvcForcesDto'
+          $ref: '#/components/schemas/MvcForces'
         session_date:
           type:
           - string
@@ -2139,7 +3128,7 @@ components:
           propertyNames:
             type: string
         mvc_forces_N:
-          $ref: '#/components/schemas/MvcForcesDto'
+          $ref: '#/components/schemas/MvcForces'
         session_date:
           type:
           - string
@@ -2167,6 +3156,12 @@ components:
           type: array
           items:
             $ref: '#/components/schemas/Session'
+    Side:
+      type: string
+      description: A leg.
+      enum:
+      - right
+      - left
     SolverInfo:
       type: object
       required:
@@ -2177,24 +3172,26 @@ components:
       - stages
       properties:
         geometry_time_us:
-          type: number
-          format: double
+          type: integer
+          format: int64
           description: Kinematics, lengths, moment arms and load Jacobians, microseconds.
+          minimum: 0
         iterations:
           type: integer
           format: int32
           minimum: 0
         solve_time_us:
-          type: number
-          format: double
+          type: integer
+          format: int64
           description: Recruitment time summed over the legs, microseconds.
+          minimum: 0
         stages:
           type: array
           items:
             $ref: '#/components/schemas/SolverStage'
         status:
           type: string
-          description: The solver outcome, e.g. "Solved".
+          description: 'The solver outcome: "Solved" (problems without a solution are errors).'
     SolverStage:
       type: object
       description: One interior-point solve of the recruitment.
@@ -2213,23 +3210,74 @@ components:
           type: string
           description: e.g. minmax-lp, min-norm-soc, lex-level-2, elastic-feasibility.
         side:
-          type: string
-          description: right or left.
+          $ref: '#/components/schemas/Side'
         status:
           type: string
           description: Clarabel's status, e.g. Solved.
         time_us:
-          type: number
-          format: double
+          type: integer
+          format: int64
           description: Setup plus solve time, microseconds.
-    StrengthInput:
+          minimum: 0
+    Strength:
       type: object
-      description: '`{"groups": GroupFactors}`: strength factors to apply.'
-      required:
-      - groups
+      description: |-
+        Strength scaling of Table A1: group factors, then per-muscle factors on top.
+        Absent: Table A1 as printed (every factor 1). Which factors belong with this
+        model: the ones `legforce tune` or the service's strength tuning gives for the
+        subject (docs/requests.md); the study's Table 4-2 factors were tuned on AnyBody.
       properties:
         groups:
-          $ref: '#/components/schemas/GroupFactors'
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/GroupFactors'
+        muscles:
+          type: object
+          description: 'Per Table A1 muscle: a strength factor, above 0, at most 10.'
+          additionalProperties:
+            type: number
+            format: double
+            maximum: 10
+            exclusiveMinimum: 0
+          propertyNames:
+            type: string
+            enum:
+            - Soleus
+            - Gastrocnemius
+            - FlexorDigitorumLongus
+            - FlexorHallucisLongus
+            - TibialisPosterior
+            - PeroneusBrevis
+            - TibialisAnterior
+            - ExtensorDigitorumLongus
+            - ExtensorHallucisLongus
+            - Sartorius
+            - Gracilis
+            - VastusLateralis
+            - VastusMedialis
+            - VastusIntermedius
+            - RectusFemoris
+            - Semitendinosus
+            - Semimembranosus
+            - BicepsFemorisCaputLongum
+            - BicepsFemorisCaputBreve
+            - Iliopsoas
+            - AdductorLongus
+            - AdductorMagnus1
+            - AdductorMagnus2
+            - AdductorMagnus3
+            - GluteusMinimus1
+            - GluteusMinimus2
+            - GluteusMinimus3
+            - GluteusMedius1
+            - GluteusMedius2
+            - GluteusMedius3
+            - GluteusMaximus1
+            - GluteusMaximus2
+            - GluteusMaximus3
+            - TensorFasciaeLatae
+            - Piriformis
+      additionalProperties: false
     StrengthProfile:
       type: object
       description: A stored strength profile version.
@@ -2250,7 +3298,7 @@ components:
         created_at:
           type: string
         group_factors:
-          $ref: '#/components/schemas/GroupFactors'
+          $ref: '#/components/schemas/TunedGroupFactors'
         id:
           type: integer
           format: int64
@@ -2284,7 +3332,7 @@ components:
       - updated_at
       properties:
         anthropometry:
-          $ref: '#/components/schemas/AnthropometryDto'
+          $ref: '#/components/schemas/Anthropometry'
         created_at:
           type: string
           description: UTC, RFC 3339.
@@ -2308,7 +3356,7 @@ components:
       - anthropometry
       properties:
         anthropometry:
-          $ref: '#/components/schemas/AnthropometryDto'
+          $ref: '#/components/schemas/Anthropometry'
         label:
           type:
           - string
@@ -2332,35 +3380,119 @@ components:
           type: array
           items:
             $ref: '#/components/schemas/Subject'
-    SubjectPrediction:
+    SupportModel:
+      type: string
+      description: |-
+        `"cartesian"`: free footplate reactions at the foot centre (lateral force,
+        moments about the fore-aft and vertical axes) in place of coordinate supports.
+      enum:
+      - cartesian
+    Task:
+      type: string
+      description: Braking task of a pedal condition.
+      enum:
+      - one_foot_braking
+      - two_foot_bracing
+    TaskRequest:
       type: object
+      description: |-
+        The study's braking or bracing task in its conventions: the seed posture,
+        the footplate loads as Appendix C prints them, the seat at 100 degrees.
       required:
-      - subject_id
-      - profile
       - task
       - posture
       - pedal
       properties:
+        bounds:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/Bounds'
         criterion:
+          $ref: '#/components/schemas/CriterionName'
+        foot_centre_calcn_m:
           type:
-          - string
+          - array
           - 'null'
-          example: minmax
+          items:
+            type: number
+            format: double
+          description: |-
+            The foot centre where the pedal load acts, in the right calcaneus frame, m
+            (default [0.12, -0.01, 0]; the left foot's is its mirror image; within 0.3 m).
+          example:
+          - 0.12
+          - -0.01
+          - 0.0
+        gravity:
+          type:
+          - boolean
+          - 'null'
+          description: Whether the leg's weight acts (default true).
         pedal:
-          $ref: '#/components/schemas/PedalDto'
+          $ref: '#/components/schemas/Pedal'
         posture:
-          type: object
+          $ref: '#/components/schemas/Posture'
+        power:
+          type:
+          - integer
+          - 'null'
+          format: int32
+          description: 'With `"criterion":"polynomial"`: 2 (default) or 3.'
+          maximum: 3
+          minimum: 2
         profile:
-          $ref: '#/components/schemas/ProfileSelector'
-          description: '"current" or a profile version number.'
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/ProfileSelector'
+            description: 'With `subject_id`: "current" or a profile version.'
+        seatback_deg:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Seatback angle from the horizontal seat, degrees (default 100, the study's; 60 to 150).
+          maximum: 150
+          minimum: 60
+        strength:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/Strength'
+            description: 'Strength factors (absent: Table A1 as printed). Leave out with `subject_id`.'
+        subject:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/Anthropometry'
+            description: |-
+              The subject the model is scaled to (absent: the unscaled model, 75.2 kg).
+              Leave out with `subject_id`.
         subject_id:
-          type: integer
+          type:
+          - integer
+          - 'null'
           format: int64
-          description: A stored subject.
+          description: |-
+            Service only: a stored subject, whose anthropometry and strength profile
+            (`profile`) stand in for `subject` and `strength`.
           minimum: 1
+        supports:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/TaskSupports'
         task:
-          type: string
-          example: one_foot_braking
+          $ref: '#/components/schemas/Task'
+          description: one_foot_braking (right foot) or two_foot_bracing (both feet, the pedal values the plate totals).
+      additionalProperties: false
+    TaskSupports:
+      oneOf:
+      - $ref: '#/components/schemas/SupportModel'
+      - type: array
+        items:
+          $ref: '#/components/schemas/Coordinate'
+        uniqueItems: true
+      description: |-
+        What holds the leg besides the muscles: coordinates held by free reactions
+        of the seat and footplate (default: hip_adduction and hip_rotation), or the
+        `"cartesian"` footplate model.
     TrialDto:
       type: object
       description: One braking/bracing trial of a session.
@@ -2370,14 +3502,77 @@ components:
       - posture
       properties:
         pedal:
-          $ref: '#/components/schemas/PedalDto'
+          $ref: '#/components/schemas/Pedal'
         posture:
-          $ref: '#/components/schemas/SeedPostureDto'
+          $ref: '#/components/schemas/SeedPosture'
         test:
           type: string
           description: 'A condition name: `{one_foot_braking,two_foot_bracing}_{max,half}_{120,105,90}`.'
           example: one_foot_braking_max_90
           pattern: ^(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90)$
+      additionalProperties: false
+    TunedGroupFactors:
+      type: object
+      description: 'The four strength factors a tuning gives, per Table 4-1 group: each multiplies the group''s Table A1 strengths.'
+      required:
+      - knee_flexors
+      - knee_extensors
+      - hip_abductors
+      - hip_adductors
+      properties:
+        hip_abductors:
+          type: number
+          format: double
+        hip_adductors:
+          type: number
+          format: double
+        knee_extensors:
+          type: number
+          format: double
+        knee_flexors:
+          type: number
+          format: double
+    TuningAnthropometry:
+      type: object
+      description: |-
+        The subject's body: mass and stature as [`Anthropometry`] takes them (the same
+        rule), plus the study's other measures (Table 3-1), accepted and not used.
+      required:
+      - mass_kg
+      - stature_cm
+      properties:
+        age_yr:
+          type:
+          - number
+          - 'null'
+          format: double
+        buttock_knee_length_cm:
+          type:
+          - number
+          - 'null'
+          format: double
+        hip_breadth_cm:
+          type:
+          - number
+          - 'null'
+          format: double
+        knee_height_cm:
+          type:
+          - number
+          - 'null'
+          format: double
+        mass_kg:
+          type: number
+          format: double
+          example: 73.3
+          maximum: 300
+          minimum: 20
+        stature_cm:
+          type: number
+          format: double
+          example: 178.2
+          maximum: 250
+          minimum: 100
       additionalProperties: false
     TuningChannel:
       type: object
@@ -2405,9 +3600,8 @@ components:
           type: string
           example: RF
         group:
-          type: string
+          $ref: '#/components/schemas/Group'
           description: Table 4-1 group the channel tunes.
-          example: knee_extensors
         measured_activation:
           type: number
           format: double
@@ -2417,6 +3611,11 @@ components:
         muscle_activations:
           type: object
           description: Activation of each model muscle behind the channel, dimensionless.
+          additionalProperties:
+            type: number
+            format: double
+          propertyNames:
+            type: string
         ratio:
           type: number
           format: double
@@ -2433,38 +3632,129 @@ components:
         used:
           type: boolean
           description: 'Whether the ratio enters the group factor (false: the muscle is idle in its trial).'
-    TuningInput:
+    TuningCondition:
       type: object
-      description: 'tune_value''s input: the shape of a `subjects/subjectNN.json` file (see subjects/README.md).'
+      description: 'One braking/bracing condition of the subject: what its simulation needs.'
+      required:
+      - test
+      - pedal
+      - posture
+      properties:
+        emg:
+          type:
+          - object
+          - 'null'
+          description: Measured activation per EMG channel (not used by the tuning).
+          additionalProperties:
+            type: number
+            format: double
+          propertyNames:
+            type: string
+        knee_target_deg:
+          type:
+          - number
+          - 'null'
+          format: double
+        level:
+          type:
+          - string
+          - 'null'
+        pedal:
+          $ref: '#/components/schemas/Pedal'
+        posture:
+          $ref: '#/components/schemas/SeedPosture'
+        source:
+          type:
+          - string
+          - 'null'
+        task:
+          type:
+          - string
+          - 'null'
+        test:
+          type: string
+          description: A condition name, `{one_foot_braking,two_foot_bracing}_{max,half}_{120,105,90}`.
+          example: one_foot_braking_max_90
+          pattern: ^(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90)$
+      additionalProperties: false
+    TuningOptions:
+      type: object
+      description: Where the MVC rig's belts sit, as fractions of the segment from its proximal joint (default 0.9).
+      properties:
+        femur_belt_fraction:
+          type:
+          - number
+          - 'null'
+          format: double
+          maximum: 1
+          minimum: 0.3
+        tibia_belt_fraction:
+          type:
+          - number
+          - 'null'
+          format: double
+          maximum: 1
+          minimum: 0.3
+      additionalProperties: false
+    TuningRequest:
+      type: object
+      description: |-
+        Tuning input: the shape of a `subjects/subjectNN.json` file (subjects/README.md),
+        so a study subject file tunes as it is. `id`, `source`, `study`, the study's
+        extra anthropometry and each condition's `task`, `level`, `knee_target_deg`,
+        `emg` and `source` are accepted and not used.
       required:
       - anthropometry
       - segments
       - mvc_forces_N
-      - conditions
       - emg_max
       properties:
         anthropometry:
-          type: object
-          description: '`{"mass_kg":..,"stature_cm":..}`'
+          $ref: '#/components/schemas/TuningAnthropometry'
         conditions:
           type: array
           items:
-            type: object
-          description: '`[{"test":..,"pedal":{..},"posture":{..},"emg":{channel: level}}]` (emg optional).'
+            $ref: '#/components/schemas/TuningCondition'
+          description: The braking/bracing conditions a channel's maximum may have come from.
         emg_max:
           type: object
+          description: |-
+            Per EMG channel (the eight of Appendix D: RF, VL, VM, AL, BFLH, BFSH, GMED, GMAX):
+            the trial that held its maximum EMG and the activation measured there.
+            A bad or missing entry leaves its channel untuned with a warning.
           additionalProperties:
-            $ref: '#/components/schemas/EmgMaxDto'
+            $ref: '#/components/schemas/EmgMaxEntry'
           propertyNames:
             type: string
+        id:
+          type:
+          - string
+          - 'null'
         mvc_forces_N:
-          $ref: '#/components/schemas/MvcForcesDto'
+          $ref: '#/components/schemas/MvcForcesGiven'
+          description: Peak force of each MVC test, N (0 to 10000); a test left out cannot tune its channels.
         segments:
-          type: object
-          description: '`{"hip_to_hip_cm":..,"femur_cm":..,"leg_cm":..}`'
+          $ref: '#/components/schemas/SegmentsCm'
+        source:
+          type:
+          - string
+          - 'null'
+        study:
+          type:
+          - object
+          - 'null'
+          description: The study's own results for the subject (a subjects/ file carries them; not used).
+          additionalProperties: {}
+          propertyNames:
+            type: string
+        tuning:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/TuningOptions'
+      additionalProperties: false
     TuningResult:
       type: object
-      description: tune_value's output.
+      description: 'A tuning''s answer: what `legforce tune` prints and the service stores with a profile.'
       required:
       - channels
       - group_factors
@@ -2475,7 +3765,7 @@ components:
           items:
             $ref: '#/components/schemas/TuningChannel'
         group_factors:
-          $ref: '#/components/schemas/GroupFactors'
+          $ref: '#/components/schemas/TunedGroupFactors'
         warnings:
           type: array
           items:
@@ -2502,7 +3792,9 @@ components:
           $ref: '#/components/schemas/RunProgress'
         status:
           type: string
-          description: running, succeeded, failed (some subject failed) or interrupted (the process stopped mid-run).
+          description: |-
+            running, succeeded, failed (some subject failed in this run; held subjects do not
+            count) or interrupted (the process stopped mid-run).
         subjects:
           type: array
           items:

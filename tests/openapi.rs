@@ -54,7 +54,9 @@ fn every_operation_documents_units_and_problems() {
                     assert!(r["content"].get("application/problem+json").is_some(), "{method} {template} {status}");
                 }
             }
-            if op.get("security").is_some() {
+            // Open routes say `security: []`; the others need a token and document 401 and 403.
+            let secured = op.get("security").and_then(|s| s.as_array()).is_some_and(|a| !a.is_empty());
+            if secured {
                 assert!(responses.contains_key("401") && responses.contains_key("403"), "{method} {template}");
             }
         }
