@@ -171,6 +171,9 @@ fn bad_input_names_the_field() {
         ("/pedal/force_x_N", json!(-5.0), "pedal.force_x_N"),
         ("/pedal/force_y_N", json!(-347.6), "pedal.force_y_N"),
         ("/power", json!(3), "power"),
+        // serde would read a struct from an array by position; the schema says object.
+        ("/subject", json!([74.4, 178.4, 16.7, 42.8, 41.2]), "subject"),
+        ("/strength", json!([]), "strength"),
         ("/pedal/torque_z_Nm", json!("Infinity"), "pedal.torque_z_Nm"),
         ("/subject/femur_cm", json!(100.0), "subject.femur_cm"),
         ("/subject/leg_cm", json!(-4.0), "subject.leg_cm"),
@@ -187,5 +190,44 @@ fn bad_input_names_the_field() {
         target[key] = value;
         let e = predict_value(&model, &req).unwrap_err();
         assert_eq!(e.field, field, "{ptr}: {e}");
+    }
+}
+
+/// Far beyond strength (kN pedal loads at an extreme posture) the power-3 solve is
+/// retried on the problem scaled to activations near 1. Exact by homogeneity: with
+/// gravity off the demand is linear in the pedal, so the answer at load P is k times
+/// the answer at P / k, which solves directly.
+#[test]
+fn polynomial_3_far_beyond_strength_solves_and_scales_exactly() {
+    let model = Model::embedded();
+    let req = |scale: f64| {
+        json!({
+            "subject": {"mass_kg": 74.4, "stature_cm": 178.4, "hip_to_hip_cm": 16.7, "femur_cm": 42.8, "leg_cm": 41.2},
+            "task": "one_foot_braking",
+            "posture": {"convention": "seed", "hip_flexion": 208.19, "hip_abduction": -13.4, "knee": 76.57, "ankle": 17.5},
+            "pedal": {"force_x_N": 4544.96 / scale, "force_y_N": 4482.93 / scale, "torque_z_Nm": 1728.83 / scale},
+            "criterion": "polynomial", "power": 3, "gravity": false
+        })
+    };
+    let big = predict_value(&model, &req(1.0)).unwrap();
+    let stages: Vec<&str> = big["solver"]["stages"].as_array().unwrap().iter().map(|s| s["name"].as_str().unwrap()).collect();
+    assert!(stages.contains(&"poly3-scale"), "the direct solve did not need the scaled retry here: {stages:?}");
+    let k = 50.0;
+    let small = predict_value(&model, &req(k)).unwrap();
+    assert!(!small["solver"]["stages"].as_array().unwrap().iter().any(|s| s["name"] == "poly3-scale"), "P/k solves directly");
+    let acts = |r: &Value, k: f64| -> Vec<f64> { r["muscles"].as_array().unwrap().iter().map(|m| k * m["activation"].as_f64().unwrap()).collect() };
+    let (a, b) = (acts(&big, 1.0), acts(&small, k));
+    let amax = a.iter().cloned().fold(0.0, f64::max);
+    assert!(amax > 10.0, "far beyond strength: {amax}");
+    // What the criterion determines: its value and the top activation, to the solver's
+    // tolerance (1e-6 relative). The split among muscles that act only on the supported
+    // hip coordinates is nearly flat in the objective at this size and is not compared.
+    let cube = |v: &[f64]| v.iter().map(|x| x * x * x).sum::<f64>();
+    assert!((cube(&a) - cube(&b)).abs() <= 1e-6 * cube(&a), "objective {} vs {}", cube(&a), cube(&b));
+    assert!((amax - b.iter().cloned().fold(0.0, f64::max)).abs() <= 1e-6 * amax);
+    // And the muscles balance the demand: muscle moments equal the load's, support-free coordinates.
+    for c in ["hip_flexion", "knee_angle", "ankle_angle", "subtalar_angle"] {
+        let (mb, ms) = (big["joint_moments_Nm"]["right"][c].as_f64().unwrap(), small["joint_moments_Nm"]["right"][c].as_f64().unwrap());
+        assert!((mb - k * ms).abs() <= 1e-6 * mb.abs().max(1.0), "{c}: {mb} vs {k} x {ms}");
     }
 }

@@ -35,6 +35,35 @@ fn model_and_solve(sc: &Scaled, settings: &RecruitSettings, power: u32, name: &s
 }
 
 pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings, power: u32) -> Run {
+    let run = solve_once(p, sc, settings, power);
+    if power == 2 || matches!(run.status, RecruitStatus::Solved | RecruitStatus::Infeasible { .. }) {
+        return run;
+    }
+    // Far beyond strength (activations in the tens, loads of several kN) the power cones
+    // are badly scaled and the interior point stalls. sum a_i^p is homogeneous: with the
+    // demand and bounds divided by s, the minimiser is the original one divided by s. The
+    // scale is the largest activation of the p = 2 solution (one well-conditioned cone).
+    let mut stages = run.stages.clone();
+    let (_, guess) = min_norm(sc, &sc.upper, &[], settings, &format!("poly{power}-scale"));
+    stages.push(guess.info.clone());
+    let s = activations_of(&guess, sc.n).map_or(0.0, |a| a.iter().fold(0.0, |m: f64, x| m.max(x.abs())));
+    if !(s.is_finite() && s > 1.0) {
+        return Run { stages, ..run };
+    }
+    let mut down = sc.clone();
+    down.b.unscale_mut(s);
+    for x in down.lower.iter_mut().chain(down.upper.iter_mut()) {
+        *x /= s;
+    }
+    let retry = solve_once(p, &down, settings, power);
+    stages.extend(retry.stages.iter().cloned());
+    match retry.status {
+        RecruitStatus::Solved => Run { activations: retry.activations.map(|a| a.iter().map(|x| x * s).collect()), stages, ..retry },
+        _ => Run { stages, ..run },
+    }
+}
+
+fn solve_once(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings, power: u32) -> Run {
     let n = sc.n;
     let mut stages = Vec::new();
     if settings.fast_polish {
