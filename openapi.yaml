@@ -1465,8 +1465,8 @@ components:
                 - number
                 - 'null'
                 format: double
-                description: Lower bound, at least 0 (default 0).
-                maximum: 100
+                description: 'Lower bound, 0 to 1 (default 0): a measured co-contraction, at most full activation.'
+                maximum: 1
                 minimum: 0
               upper:
                 type:
@@ -1529,8 +1529,8 @@ components:
                 - number
                 - 'null'
                 format: double
-                description: Lower bound, at least 0 (default 0).
-                maximum: 100
+                description: 'Lower bound, 0 to 1 (default 0): a measured co-contraction, at most full activation.'
+                maximum: 1
                 minimum: 0
               upper:
                 type:
@@ -1631,7 +1631,12 @@ components:
       - polynomial
     EmgManifestDto:
       type: object
-      description: 'The EMG manifest (docs/emg.md): the session date, what each analog label is, and the recordings.'
+      description: |-
+        The EMG manifest (docs/emg.md): the session date, what each analog label is, and
+        the recordings. Cross-field rules the schema does not state: each of the 12 EMG
+        channel names is mapped by exactly one label, and exactly one label is `force`;
+        a (test, repetition) pair appears once; the upload's `files` holds exactly the
+        files the recordings name; every braking/bracing condition recorded has a trial.
       required:
       - session_date
       - channels
@@ -1639,16 +1644,42 @@ components:
       properties:
         channels:
           type: object
-          description: |-
-            Analog label (C3D `ANALOG:LABELS` entry or CSV header) -> one of the 12 EMG channel
-            names (MG, LG, SOL, TA, RF, VL, VM, AL, BFLH, BFSH, GMED, GMAX) or `force`.
+          description: Analog label -> EMG channel name or `force`; each of the 12 channels and `force` exactly once.
           additionalProperties:
             type: string
+            enum:
+            - MG
+            - LG
+            - SOL
+            - TA
+            - RF
+            - VL
+            - VM
+            - AL
+            - BFLH
+            - BFSH
+            - GMED
+            - GMAX
+            - force
           propertyNames:
             type: string
-          example:
-            EMG1: MG
+            pattern: ^\S(.*\S)?$
+          examples:
+          - EMG1: MG
+            EMG2: LG
+            EMG3: SOL
+            EMG4: TA
+            EMG5: RF
+            EMG6: VL
+            EMG7: VM
+            EMG8: AL
+            EMG9: BFLH
+            EMG10: BFSH
+            EMG11: GMED
+            EMG12: GMAX
             Fx: force
+          maxProperties: 13
+          minProperties: 13
         recordings:
           type: array
           items:
@@ -1688,9 +1719,10 @@ components:
           - number
           - 'null'
           format: double
-          description: Measured activation there, above 0 and at most 1.
-          maximum: 1
-          exclusiveMinimum: 0
+          description: |-
+            Measured activation there: above 0 and at most 1 tunes the channel; another value
+            is accepted and leaves the channel untuned, with a warning (as a missing entry does).
+          example: 1.0
         test:
           type:
           - string
@@ -1752,6 +1784,7 @@ components:
           type: string
           description: An MVC test or a condition name.
           example: knee_extension
+          pattern: ^(knee_extension|knee_flexion|hip_extension|hip_flexion|hip_abduction|hip_adduction|(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90))$
       additionalProperties: false
     EmgSource:
       type: object
@@ -1805,13 +1838,13 @@ components:
       properties:
         files:
           type: object
-          description: File name (as in `manifest.recordings[].file`) -> base64 (standard alphabet, padded) of its bytes.
+          description: File name (as in manifest.recordings[].file) -> base64 of the raw .csv or .c3d bytes.
           additionalProperties:
             type: string
-          propertyNames:
-            type: string
-          example:
-            mvc_knee_ext_1.csv: dGltZV9zLEVNRzEsRngK...
+            pattern: ^([A-Za-z0-9+/]{4})*([A-Za-z0-9+/]{2}==|[A-Za-z0-9+/]{3}=)?$
+            contentEncoding: base64
+          examples:
+          - mvc_knee_ext_1.csv: dGltZV9zLEVNRzEsRngKMC4wMDAsMC4wMTIsMC4wCg==
         manifest:
           $ref: '#/components/schemas/EmgManifestDto'
         trials:
@@ -1985,11 +2018,11 @@ components:
           items:
             type: number
             format: double
+            maximum: 20000
+            minimum: -20000
           description: Force, world frame, N (magnitude at most 20 kN). Default zero.
-          example:
-          - -600.0
-          - 350.0
-          - 0.0
+          maxItems: 3
+          minItems: 3
         moment_Nm:
           type:
           - array
@@ -1997,21 +2030,21 @@ components:
           items:
             type: number
             format: double
+            maximum: 5000
+            minimum: -5000
           description: Moment, world frame, N m (magnitude at most 5 kN m). Default zero.
-          example:
-          - 0.0
-          - 0.0
-          - 30.0
+          maxItems: 3
+          minItems: 3
         point_m:
           type: array
           items:
             type: number
             format: double
+            maximum: 1
+            minimum: -1
           description: 'Point of application in the body frame, m: within 1 m of the body origin.'
-          example:
-          - 0.12
-          - -0.01
-          - 0.0
+          maxItems: 3
+          minItems: 3
         side:
           $ref: '#/components/schemas/Side'
       additionalProperties: false
@@ -2776,7 +2809,10 @@ components:
         `strength` (service only); `power` only with the polynomial criterion; `bounds`
         only for legs solved, upper not below lower; a model posture for every leg
         solved; a posture within the model's coordinate ranges after mapping; load
-        points, forces and moments within their magnitudes.
+        points, forces and moments within their magnitudes. A load that no pulling
+        muscle forces can balance (at extreme postures the moment arms do not span the
+        demand) or that upper activation bounds forbid answers 422 with field
+        `(problem)`, naming the coordinates in conflict.
     Problem:
       type: object
       description: RFC 9457 problem details (`application/problem+json`).
@@ -2809,10 +2845,6 @@ components:
         type:
           type: string
           description: Relative URI of the problem type, `/problems/<slug>`.
-    ProfileName:
-      type: string
-      enum:
-      - current
     ProfilePage:
       type: object
       required:
@@ -2828,11 +2860,15 @@ components:
             $ref: '#/components/schemas/StrengthProfile'
     ProfileSelector:
       oneOf:
-      - $ref: '#/components/schemas/ProfileName'
+      - type: string
+        description: The subject's newest profile version.
+        enum:
+        - current
       - type: integer
-        format: int32
-        description: A version number, 1 or more.
-        minimum: 0
+        format: int64
+        description: A profile version number.
+        maximum: 4294967295
+        minimum: 1
       description: '"current" or a profile version number (1, 2, ...).'
     ProfileUsed:
       type: object
@@ -3416,13 +3452,11 @@ components:
           items:
             type: number
             format: double
-          description: |-
-            The foot centre where the pedal load acts, in the right calcaneus frame, m
-            (default [0.12, -0.01, 0]; the left foot's is its mirror image; within 0.3 m).
-          example:
-          - 0.12
-          - -0.01
-          - 0.0
+            maximum: 0.3
+            minimum: -0.3
+          description: The foot centre where the pedal load acts, in the right calcaneus frame, m (default [0.12, -0.01, 0]; the left foot's is its mirror image; within 0.3 m).
+          maxItems: 3
+          minItems: 3
         gravity:
           type:
           - boolean

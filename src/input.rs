@@ -104,6 +104,47 @@ fn or_body(path: &str) -> String {
     if path.is_empty() { "(body)".into() } else { path.into() }
 }
 
+/// A deserializer that reads a struct only from a map. serde's derived `Deserialize`
+/// also reads a struct from a sequence, by position, so `"tuning": []` or
+/// `"subject": [74.4, 178.4, 16.7, 42.8, 41.2]` would pass where the schema says
+/// object; request structs go through this (see [`objects_only!`](crate::objects_only)).
+pub struct ObjectsOnly<D>(pub D);
+
+impl<'de, D: serde::Deserializer<'de>> serde::Deserializer<'de> for ObjectsOnly<D> {
+    type Error = D::Error;
+
+    fn deserialize_any<V: de::Visitor<'de>>(self, visitor: V) -> Result<V::Value, D::Error> {
+        self.0.deserialize_any(visitor)
+    }
+
+    fn deserialize_struct<V: de::Visitor<'de>>(self, _: &'static str, _: &'static [&'static str], visitor: V) -> Result<V::Value, D::Error> {
+        self.0.deserialize_map(visitor)
+    }
+
+    serde::forward_to_deserialize_any! {
+        bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes byte_buf option unit
+        unit_struct newtype_struct seq tuple tuple_struct map enum identifier ignored_any
+    }
+}
+
+/// `Serialize` and `Deserialize` for structs declared with `#[serde(remote = "Self")]`
+/// (their derives become inherent functions): read from JSON objects only ([`ObjectsOnly`]).
+#[macro_export]
+macro_rules! objects_only {
+    ($($t:ty),* $(,)?) => {$(
+        impl<'de> serde::Deserialize<'de> for $t {
+            fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+                <$t>::deserialize($crate::input::ObjectsOnly(d))
+            }
+        }
+        impl serde::Serialize for $t {
+            fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                <$t>::serialize(self, s)
+            }
+        }
+    )*};
+}
+
 /// `x` must be finite and within `lo..=hi` (in `unit`); the error names `field`.
 pub fn check_range(field: &str, x: f64, (lo, hi): (f64, f64), unit: &str) -> Result<(), FieldError> {
     if !x.is_finite() {

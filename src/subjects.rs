@@ -72,7 +72,7 @@ pub struct Segments {
 
 /// Table 3-5: peak force of each isometric MVC test, N (0 to 10000).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct MvcForces {
     #[schema(example = 301.0, minimum = 0.0, maximum = 10000.0)]
     pub knee_flexion: f64,
@@ -871,3 +871,6 @@ mod tests {
         assert!(TestName::from_trial_label("knee 95 Max. (braking)").is_err());
     }
 }
+
+// Request structs are read from JSON objects only (see `input::ObjectsOnly`).
+crate::objects_only!(MvcForces);

@@ -133,6 +133,8 @@ fn structural_errors_name_the_field() {
     let mut v = subject_json(1);
     v["tuning"] = serde_json::json!({"tibia_belt_fraction": 1.5});
     assert_eq!(tune_value(&model, &v).unwrap_err().field, "tuning.tibia_belt_fraction");
+    v["tuning"] = serde_json::json!([]);
+    assert_eq!(tune_value(&model, &v).unwrap_err().field, "tuning", "a struct is read from an object only");
     // Optional parts may be missing.
     let mut v = subject_json(1);
     let o = v.as_object_mut().unwrap();

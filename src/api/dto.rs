@@ -62,7 +62,7 @@ pub struct FieldProblem {
 
 /// A subject to create, or the full replacement in an update.
 #[derive(Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct SubjectInput {
     #[serde(default)]
     pub name: Option<String>,
@@ -120,7 +120,7 @@ pub struct SubjectPage {
 
 /// One braking/bracing trial of a session.
 #[derive(Clone, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct TrialDto {
     /// A condition name: `{one_foot_braking,two_foot_bracing}_{max,half}_{120,105,90}`.
     #[schema(example = "one_foot_braking_max_90", pattern = "^(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90)$")]
@@ -131,7 +131,7 @@ pub struct TrialDto {
 
 /// Where a channel's maximum EMG was recorded, and the measured activation there (0..1].
 #[derive(Clone, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct EmgMaxDto {
     /// A test name: an MVC test or a condition.
     #[schema(
@@ -145,7 +145,7 @@ pub struct EmgMaxDto {
 
 /// A measurement session: MVC forces, trials, EMG per trial, and each channel's maximum.
 #[derive(Clone, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 #[allow(non_snake_case)]
 pub struct SessionInput {
     /// Calendar date, `YYYY-MM-DD`.
@@ -290,30 +290,63 @@ pub fn session_json(r: &SessionRow) -> Value {
 
 /// One recording of an EMG manifest.
 #[derive(Clone, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct EmgRecordingDto {
     /// The file's name: a key of the upload's `files`; `.csv` or `.c3d` (any case).
     #[schema(example = "mvc_knee_ext_1.csv")]
     pub file: String,
     /// An MVC test or a condition name.
-    #[schema(example = "knee_extension")]
+    #[schema(
+        example = "knee_extension",
+        pattern = "^(knee_extension|knee_flexion|hip_extension|hip_flexion|hip_abduction|hip_adduction|(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90))$"
+    )]
     pub test: String,
     #[schema(example = 1, minimum = 0)]
     pub repetition: u32,
 }
 
-/// The EMG manifest (docs/emg.md): the session date, what each analog label is, and the recordings.
+/// The EMG manifest (docs/emg.md): the session date, what each analog label is, and
+/// the recordings. Cross-field rules the schema does not state: each of the 12 EMG
+/// channel names is mapped by exactly one label, and exactly one label is `force`;
+/// a (test, repetition) pair appears once; the upload's `files` holds exactly the
+/// files the recordings name; every braking/bracing condition recorded has a trial.
 #[derive(Clone, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct EmgManifestDto {
     #[schema(example = "2026-01-31", format = Date, pattern = "^[0-9]{4}-[0-9]{2}-[0-9]{2}$")]
     pub session_date: String,
-    /// Analog label (C3D `ANALOG:LABELS` entry or CSV header) -> one of the 12 EMG channel
-    /// names (MG, LG, SOL, TA, RF, VL, VM, AL, BFLH, BFSH, GMED, GMAX) or `force`.
-    #[schema(example = json!({"EMG1": "MG", "Fx": "force"}))]
+    /// Analog label (C3D `ANALOG:LABELS` entry or CSV header, no surrounding spaces) -> one
+    /// of the 12 EMG channel names (MG, LG, SOL, TA, RF, VL, VM, AL, BFLH, BFSH, GMED, GMAX) or `force`.
+    #[schema(schema_with = manifest_channels_schema)]
     pub channels: BTreeMap<String, String>,
     #[schema(min_items = 1)]
     pub recordings: Vec<EmgRecordingDto>,
+}
+
+fn upload_files_schema() -> utoipa::openapi::schema::ObjectBuilder {
+    use utoipa::openapi::schema::{ObjectBuilder, SchemaType, Type};
+    let b64 = ObjectBuilder::new()
+        .schema_type(SchemaType::Type(Type::String))
+        .pattern(Some("^([A-Za-z0-9+/]{4})*([A-Za-z0-9+/]{2}==|[A-Za-z0-9+/]{3}=)?$"))
+        .content_encoding("base64");
+    ObjectBuilder::new()
+        .description(Some("File name (as in manifest.recordings[].file) -> base64 of the raw .csv or .c3d bytes."))
+        .additional_properties(Some(b64))
+        .examples([json!({"mvc_knee_ext_1.csv": "dGltZV9zLEVNRzEsRngKMC4wMDAsMC4wMTIsMC4wCg=="})])
+}
+
+fn manifest_channels_schema() -> utoipa::openapi::schema::ObjectBuilder {
+    use utoipa::openapi::schema::{ObjectBuilder, SchemaType, Type};
+    let names: Vec<&str> = EmgChannel::ALL.iter().map(|c| c.as_str()).chain(["force"]).collect();
+    let value = ObjectBuilder::new().schema_type(SchemaType::Type(Type::String)).enum_values(Some(names));
+    let label = ObjectBuilder::new().schema_type(SchemaType::Type(Type::String)).pattern(Some(r"^\S(.*\S)?$"));
+    ObjectBuilder::new()
+        .description(Some("Analog label -> EMG channel name or `force`; each of the 12 channels and `force` exactly once."))
+        .property_names(Some(label))
+        .additional_properties(Some(value))
+        .min_properties(Some(13))
+        .max_properties(Some(13))
+        .examples([json!({"EMG1": "MG", "EMG2": "LG", "EMG3": "SOL", "EMG4": "TA", "EMG5": "RF", "EMG6": "VL", "EMG7": "VM", "EMG8": "AL", "EMG9": "BFLH", "EMG10": "BFSH", "EMG11": "GMED", "EMG12": "GMAX", "Fx": "force"})])
 }
 
 impl From<EmgManifestDto> for crate::emg::Manifest {
@@ -330,11 +363,12 @@ impl From<EmgManifestDto> for crate::emg::Manifest {
 /// raw C3D or CSV bytes, keyed by the manifest's file name), and the pedal loads and
 /// postures of the braking/bracing conditions (not in the EMG files). Up to 64 MiB.
 #[derive(Clone, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct EmgUploadInput {
     pub manifest: EmgManifestDto,
-    /// File name (as in `manifest.recordings[].file`) -> base64 (standard alphabet, padded) of its bytes.
-    #[schema(example = json!({"mvc_knee_ext_1.csv": "dGltZV9zLEVNRzEsRngK..."}))]
+    /// File name (as in `manifest.recordings[].file`) -> base64 (standard alphabet, padded) of its
+    /// bytes. Cross-field rule: each decodes to a C3D or CSV recording with the manifest's channels.
+    #[schema(schema_with = upload_files_schema)]
     pub files: BTreeMap<String, String>,
     /// The session's trials (as in a session): one per condition recorded in the
     /// manifest, and optionally further conditions without EMG. A session holds at least one.
@@ -478,7 +512,7 @@ pub fn run_json(r: &RunRow) -> Value {
 // ---------------------------------------------------------------------------
 
 #[derive(Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct BatchRequest {
     /// Up to 1000 prediction requests (see PredictionRequest). Each item is validated
     /// on its own: an invalid item, of any JSON type, gets its own 422 result.
@@ -547,3 +581,6 @@ pub struct Health {
     #[schema(example = "ok")]
     pub status: String,
 }
+
+// Request structs are read from JSON objects only (see `input::ObjectsOnly`).
+crate::objects_only!(SubjectInput, TrialDto, EmgMaxDto, SessionInput, EmgRecordingDto, EmgManifestDto, EmgUploadInput, BatchRequest);

@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 /// Hip-joint-centre to hip-joint-centre, hip to knee centre (at knee_angle 0),
 /// knee to ankle centre; metres.
 #[derive(Copy, Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct SegmentLengths {
     /// 0.0835 to 0.334 m.
     #[schema(example = 0.167, minimum = 0.0835, maximum = 0.334)]
@@ -119,3 +119,6 @@ impl Model {
         self.bodies.iter().map(|b| b.mass_kg).sum()
     }
 }
+
+// Request structs are read from JSON objects only (see `input::ObjectsOnly`).
+crate::objects_only!(SegmentLengths);

@@ -49,7 +49,7 @@ pub fn pelvis_pose(seatback_deg: f64) -> Isometry3<f64> {
 /// included ankle angle. Ranges are the model's coordinate ranges mapped
 /// through the relations above (GET /v1/model).
 #[derive(Copy, Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct SeedPosture {
     pub convention: SeedConvention,
     /// Thigh to torso line, degrees (60 to 300).
@@ -96,7 +96,7 @@ impl SeedPosture {
 /// convention (a subject pushes the plate; the study measured no pull), the
 /// torque may have either sign. Two-foot bracing values are the plate totals.
 #[derive(Copy, Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct Pedal {
     /// Fore-aft force on the plate, N (0 to 10000).
     #[serde(rename = "force_x_N")]
@@ -134,3 +134,6 @@ pub fn foot_load(model: &Model, side: Side, pedal: &Pedal, share: f64) -> Load {
 pub fn calcaneus(model: &Model, side: Side) -> BodyId {
     model.body_id(&format!("calcn{}", side.suffix())).expect("the model has both calcanei")
 }
+
+// Request structs are read from JSON objects only (see `input::ObjectsOnly`).
+crate::objects_only!(SeedPosture, Pedal);

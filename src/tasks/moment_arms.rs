@@ -60,7 +60,7 @@ impl<'de> Deserialize<'de> for PostureItem {
 /// Muscle lengths and moment arms of one leg at one or more postures,
 /// optionally on the model scaled to the segment lengths.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct MomentArmRequest {
     pub side: Side,
     /// Absent: the unscaled model.
@@ -157,3 +157,6 @@ impl MomentArmRequest {
         Ok(MomentArmResponse { muscles: m.muscle_names.clone(), coordinates: LEG_COORDINATES.map(String::from).to_vec(), results })
     }
 }
+
+// Request structs are read from JSON objects only (see `input::ObjectsOnly`).
+crate::objects_only!(MomentArmRequest);

@@ -67,7 +67,7 @@ pub const LOAD_MOMENT_MAX_NM: f64 = 5_000.0;
 /// the three distances between joint centres (the study's Table 3-4), cm. The
 /// segments must lie within 0.5 to 2 times the model's baseline (16.7, 39.58 and 43.0 cm).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct Anthropometry {
     /// Body mass, kg (20 to 300).
     #[schema(example = 74.4, minimum = 20.0, maximum = 300.0)]
@@ -103,7 +103,7 @@ impl Anthropometry {
 /// The three segment lengths between joint centres, cm (the study's Table 3-4),
 /// each 0.5 to 2 times the model's baseline (16.7, 39.58 and 43.0 cm).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct SegmentsCm {
     #[schema(example = 16.7, minimum = 8.35, maximum = 33.4)]
     pub hip_to_hip_cm: f64,
@@ -136,7 +136,7 @@ impl SegmentsCm {
 /// Strength factors per Table 4-1 group; each multiplies the Table A1 strengths of
 /// its group's muscles. An absent group keeps factor 1. Above 0, at most 10.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct GroupFactors {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(example = 0.6225, exclusive_minimum = 0.0, maximum = 10.0)]
@@ -178,7 +178,7 @@ impl GroupFactors {
 /// model: the ones `legforce tune` or the service's strength tuning gives for the
 /// subject (docs/requests.md); the study's Table 4-2 factors were tuned on AnyBody.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct Strength {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub groups: Option<GroupFactors>,
@@ -249,6 +249,30 @@ fn muscle_factors_schema() -> ObjectBuilder {
     muscle_map_schema(RefOr::T(Schema::Object(factor.build())), "Per Table A1 muscle: a strength factor, above 0, at most 10.")
 }
 
+/// A 3-vector `[x, y, z]`: exactly three numbers, each within `max` in size (the
+/// vector's magnitude within `max` is the cross-field rule `validate` adds).
+fn vec3_schema(max: f64, nullable: bool, description: &str) -> utoipa::openapi::schema::ArrayBuilder {
+    let item = ObjectBuilder::new().schema_type(SchemaType::Type(Type::Number)).format(Some(SchemaFormat::KnownFormat(KnownFormat::Double))).minimum(Some(-max)).maximum(Some(max));
+    let ty = if nullable { SchemaType::from_iter([Type::Array, Type::Null]) } else { SchemaType::Type(Type::Array) };
+    utoipa::openapi::schema::ArrayBuilder::new().schema_type(ty).items(item).min_items(Some(3)).max_items(Some(3)).description(Some(description))
+}
+
+fn point_schema() -> utoipa::openapi::schema::ArrayBuilder {
+    vec3_schema(LOAD_POINT_MAX_M, false, "Point of application in the body frame, m: within 1 m of the body origin.")
+}
+
+fn force_schema() -> utoipa::openapi::schema::ArrayBuilder {
+    vec3_schema(LOAD_FORCE_MAX_N, true, "Force, world frame, N (magnitude at most 20 kN). Default zero.")
+}
+
+fn moment_schema() -> utoipa::openapi::schema::ArrayBuilder {
+    vec3_schema(LOAD_MOMENT_MAX_NM, true, "Moment, world frame, N m (magnitude at most 5 kN m). Default zero.")
+}
+
+fn foot_centre_schema() -> utoipa::openapi::schema::ArrayBuilder {
+    vec3_schema(FOOT_CENTRE_MAX_M, true, "The foot centre where the pedal load acts, in the right calcaneus frame, m (default [0.12, -0.01, 0]; the left foot's is its mirror image; within 0.3 m).")
+}
+
 // ---------------------------------------------------------------------------
 // Posture
 // ---------------------------------------------------------------------------
@@ -273,7 +297,7 @@ pub enum ModelConvention {
 /// adduction positive, knee_angle negative in flexion (0 straight), ankle_angle
 /// positive in dorsiflexion. Each within the model's range (GET /v1/model).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct ModelPosture {
     #[schema(example = 60.0, minimum = -120.0, maximum = 120.0)]
     pub hip_flexion: f64,
@@ -302,7 +326,7 @@ impl ModelPosture {
 /// Postures in the model's coordinates, per leg: `left` may be left out to
 /// mirror `right` (the same coordinates), and a leg that is solved must have one.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct ModelPostures {
     pub convention: ModelConvention,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -458,11 +482,11 @@ fn support_indices(s: Option<&BTreeSet<Coordinate>>) -> Vec<usize> {
 
 /// Activation bounds of one muscle, dimensionless (force over strength).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct ActivationBound {
-    /// Lower bound, at least 0 (default 0).
+    /// Lower bound, 0 to 1 (default 0): a measured co-contraction, at most full activation.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    #[schema(minimum = 0.0, maximum = 100.0)]
+    #[schema(minimum = 0.0, maximum = 1.0)]
     pub lower: Option<f64>,
     /// Upper bound, at least the lower (default none).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -472,7 +496,7 @@ pub struct ActivationBound {
 
 /// Activation bounds per leg, per Table A1 muscle.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct Bounds {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(schema_with = bounds_map_schema)]
@@ -488,7 +512,10 @@ fn bounds_map_schema() -> ObjectBuilder {
 }
 
 /// Bound ranges: what `validate` enforces (activations are force over strength).
-pub const ACTIVATION_BOUND: (f64, f64) = (0.0, 100.0);
+/// A lower bound above 1 would ask a muscle for more than its strength, which no
+/// measured activation gives; an upper bound may exceed 1 (min/max may go beyond strength).
+pub const LOWER_BOUND: (f64, f64) = (0.0, 1.0);
+pub const UPPER_BOUND: (f64, f64) = (0.0, 100.0);
 
 impl Bounds {
     fn sides(&self) -> impl Iterator<Item = (Side, &BTreeMap<String, ActivationBound>)> {
@@ -500,9 +527,9 @@ impl Bounds {
             for (name, b) in per {
                 let f = join(prefix, &format!("{}.{name}", side.name()));
                 check_muscle(&f, name)?;
-                for (k, x) in [("lower", b.lower), ("upper", b.upper)] {
+                for (k, x, range) in [("lower", b.lower, LOWER_BOUND), ("upper", b.upper, UPPER_BOUND)] {
                     if let Some(x) = x {
-                        check_range(&join(&f, k), x, ACTIVATION_BOUND, "")?;
+                        check_range(&join(&f, k), x, range, "")?;
                     }
                 }
                 if let (Some(l), Some(u)) = (b.lower, b.upper) {
@@ -560,21 +587,21 @@ impl LoadBody {
 /// and a moment, both in the world frame (X forward, Y up, Z to the right), the
 /// point in the body's own frame (OpenSim's), m.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 #[allow(non_snake_case)]
 pub struct LoadInput {
     pub side: Side,
     pub body: LoadBody,
     /// Point of application in the body frame, m: within 1 m of the body origin.
-    #[schema(example = json!([0.12, -0.01, 0.0]))]
+    #[schema(schema_with = point_schema)]
     pub point_m: [f64; 3],
     /// Force, world frame, N (magnitude at most 20 kN). Default zero.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    #[schema(example = json!([-600.0, 350.0, 0.0]))]
+    #[schema(schema_with = force_schema)]
     pub force_N: Option<[f64; 3]>,
     /// Moment, world frame, N m (magnitude at most 5 kN m). Default zero.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    #[schema(example = json!([0.0, 0.0, 30.0]))]
+    #[schema(schema_with = moment_schema)]
     pub moment_Nm: Option<[f64; 3]>,
 }
 
@@ -613,7 +640,7 @@ impl LoadInput {
 }
 
 /// "current" or a profile version number (1, 2, ...).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum ProfileSelector {
     Named(ProfileName),
@@ -621,7 +648,24 @@ pub enum ProfileSelector {
     Version(u32),
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+// By hand: utoipa takes no `minimum` on a newtype variant, and a version is 1 or more.
+impl utoipa::PartialSchema for ProfileSelector {
+    fn schema() -> RefOr<Schema> {
+        use utoipa::openapi::schema::OneOfBuilder;
+        let current = ObjectBuilder::new().schema_type(SchemaType::Type(Type::String)).enum_values(Some(["current"])).description(Some("The subject's newest profile version."));
+        let version = ObjectBuilder::new()
+            .schema_type(SchemaType::Type(Type::Integer))
+            .format(Some(SchemaFormat::KnownFormat(KnownFormat::Int64)))
+            .minimum(Some(1))
+            .maximum(Some(u32::MAX))
+            .description(Some("A profile version number."));
+        OneOfBuilder::new().item(current).item(version).description(Some("\"current\" or a profile version number (1, 2, ...).")).into()
+    }
+}
+
+impl ToSchema for ProfileSelector {}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ProfileName {
     /// The subject's newest profile version.
@@ -635,7 +679,7 @@ pub enum ProfileName {
 /// The study's braking or bracing task in its conventions: the seed posture,
 /// the footplate loads as Appendix C prints them, the seat at 100 degrees.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct TaskRequest {
     /// The subject the model is scaled to (absent: the unscaled model, 75.2 kg).
     /// Leave out with `subject_id`.
@@ -676,14 +720,14 @@ pub struct TaskRequest {
     /// The foot centre where the pedal load acts, in the right calcaneus frame, m
     /// (default [0.12, -0.01, 0]; the left foot's is its mirror image; within 0.3 m).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    #[schema(example = json!([0.12, -0.01, 0.0]))]
+    #[schema(schema_with = foot_centre_schema)]
     pub foot_centre_calcn_m: Option<[f64; 3]>,
 }
 
 /// A generic load case: loads at named body points of either leg, the pelvis
 /// upright (tilted by `pelvis_tilt_deg`), the legs given a posture or a load solved.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct LoadCaseRequest {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub subject: Option<Anthropometry>,
@@ -722,7 +766,10 @@ pub struct LoadCaseRequest {
 /// `strength` (service only); `power` only with the polynomial criterion; `bounds`
 /// only for legs solved, upper not below lower; a model posture for every leg
 /// solved; a posture within the model's coordinate ranges after mapping; load
-/// points, forces and moments within their magnitudes.
+/// points, forces and moments within their magnitudes. A load that no pulling
+/// muscle forces can balance (at extreme postures the moment arms do not span the
+/// demand) or that upper activation bounds forbid answers 422 with field
+/// `(problem)`, naming the coordinates in conflict.
 #[derive(Clone, Debug, PartialEq, Serialize, ToSchema)]
 #[serde(untagged)]
 pub enum PredictionRequest {
@@ -967,3 +1014,6 @@ pub fn feet(task: Task) -> &'static [(Side, f64)] {
         Task::TwoFootBracing => &[(Side::Right, 0.5), (Side::Left, 0.5)],
     }
 }
+
+// Request structs are read from JSON objects only (see `input::ObjectsOnly`).
+crate::objects_only!(Anthropometry, SegmentsCm, GroupFactors, Strength, ModelPosture, ModelPostures, ActivationBound, Bounds, LoadInput, TaskRequest, LoadCaseRequest);

@@ -446,7 +446,7 @@ pub fn tune_value(model: &Model, input: &Value) -> Result<Value, FieldError> {
 /// extra anthropometry and each condition's `task`, `level`, `knee_target_deg`,
 /// `emg` and `source` are accepted and not used.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 #[allow(non_snake_case)]
 pub struct TuningRequest {
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -474,7 +474,7 @@ pub struct TuningRequest {
 /// The subject's body: mass and stature as [`Anthropometry`] takes them (the same
 /// rule), plus the study's other measures (Table 3-1), accepted and not used.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct TuningAnthropometry {
     #[schema(example = 73.3, minimum = 20.0, maximum = 300.0)]
     pub mass_kg: f64,
@@ -492,7 +492,7 @@ pub struct TuningAnthropometry {
 
 /// MVC peak forces, N, each optional.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct MvcForcesGiven {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(minimum = 0.0, maximum = 10000.0)]
@@ -536,7 +536,7 @@ impl From<&crate::subjects::MvcForces> for MvcForcesGiven {
 
 /// One braking/bracing condition of the subject: what its simulation needs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct TuningCondition {
     /// A condition name, `{one_foot_braking,two_foot_bracing}_{max,half}_{120,105,90}`.
     #[schema(example = "one_foot_braking_max_90", pattern = "^(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90)$")]
@@ -558,7 +558,7 @@ pub struct TuningCondition {
 
 /// A channel's maximum: the trial (a test name, or the Appendix D label) and the activation.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct EmgMaxEntry {
     /// Test name, e.g. knee_extension or one_foot_braking_max_90; takes precedence over `trial`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -567,15 +567,16 @@ pub struct EmgMaxEntry {
     /// Appendix D's "Trial" label, e.g. "knee 90 Max. (one-foot)".
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub trial: Option<String>,
-    /// Measured activation there, above 0 and at most 1.
+    /// Measured activation there: above 0 and at most 1 tunes the channel; another value
+    /// is accepted and leaves the channel untuned, with a warning (as a missing entry does).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    #[schema(exclusive_minimum = 0.0, maximum = 1.0)]
+    #[schema(example = 1.0)]
     pub activation: Option<f64>,
 }
 
 /// Where the MVC rig's belts sit, as fractions of the segment from its proximal joint (default 0.9).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct TuningOptions {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(minimum = 0.3, maximum = 1.0)]
@@ -584,6 +585,8 @@ pub struct TuningOptions {
     #[schema(minimum = 0.3, maximum = 1.0)]
     pub femur_belt_fraction: Option<f64>,
 }
+
+crate::objects_only!(TuningOptions, TuningRequest, TuningAnthropometry, MvcForcesGiven, TuningCondition, EmgMaxEntry);
 
 impl TuningRequest {
     /// The checked input: the subject's rule of [`Anthropometry::validate`] (fields named as
