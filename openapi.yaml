@@ -107,6 +107,82 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
       security: []
+  /v1/injury-risk:
+    post:
+      tags:
+      - injury
+      summary: Injury risk of the knee
+      description: |-
+        Injury risk of the knee, hip and femoral shaft from peak forces and moments.
+
+        The study's curves (section 5.2.2): knee equation 5-1, hip equation 5-2, femur
+        equation 5-3, read for a population (default: midsize male, LX FE model posture).
+        Stores nothing. Same as `legforce injury-risk`.
+      operationId: injury_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/InjuryRiskRequest'
+        required: true
+      responses:
+        '200':
+          description: The risks, the population used, the equations
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/InjuryRiskResponse'
+        '400':
+          description: Malformed JSON (including numbers beyond f64 such as 1e309)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '401':
+          description: No token, a malformed Authorization header, or an unknown token
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '403':
+          description: The token lacks the scope
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body over 2 MiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Content-Type is not JSON
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: A field is missing, of the wrong type or out of range; `field` names it
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '500':
+          description: Internal error (the cause is in the server log)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The request took longer than the time limit, or the database is unreachable
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+      security:
+      - bearer:
+        - read
   /v1/model:
     get:
       tags:
@@ -1580,6 +1656,28 @@ components:
             - TensorFasciaeLatae
             - Piriformis
       additionalProperties: false
+    CaseRisk:
+      type: object
+      properties:
+        femur:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/MomentRisk'
+            description: Equation 5-3, when the case gives `femur_moment_Nm`.
+        hip:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/ForceRisk'
+            description: Equation 5-2, when the case gives `hip_force_kN`.
+        id:
+          type:
+          - string
+          - 'null'
+        knee:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/ForceRisk'
+            description: Equation 5-1, when the case gives `knee_force_kN`.
     Coordinate:
       type: string
       description: One of the six leg coordinates (OpenSim names, side suffix left off).
@@ -1855,6 +1953,20 @@ components:
             The session's trials (as in a session): one per condition recorded in the
             manifest, and optionally further conditions without EMG. A session holds at least one.
       additionalProperties: false
+    Equations:
+      type: object
+      description: Which curve each risk comes from.
+      required:
+      - knee
+      - hip
+      - femur
+      properties:
+        femur:
+          type: string
+        hip:
+          type: string
+        knee:
+          type: string
     FieldProblem:
       type: object
       required:
@@ -1865,6 +1977,20 @@ components:
           type: string
         reason:
           type: string
+    ForceRisk:
+      type: object
+      description: A force-based risk and the force it was read at.
+      required:
+      - risk
+      - input_kN
+      properties:
+        input_kN:
+          type: number
+          format: double
+        risk:
+          type: number
+          format: double
+          description: Probability, 0 to 1.
     Group:
       type: string
       description: Table 4-1's strength groups.
@@ -1920,6 +2046,39 @@ components:
         status:
           type: string
           example: ok
+    InjuryRiskRequest:
+      type: object
+      description: Injury risk for FE cases (`legforce injury-risk`, `POST /v1/injury-risk`).
+      required:
+      - cases
+      properties:
+        cases:
+          type: array
+          items:
+            $ref: '#/components/schemas/RiskCase'
+          maxItems: 10000
+          minItems: 1
+        population:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/Population'
+      additionalProperties: false
+    InjuryRiskResponse:
+      type: object
+      required:
+      - cases
+      - population
+      - equations
+      properties:
+        cases:
+          type: array
+          items:
+            $ref: '#/components/schemas/CaseRisk'
+        equations:
+          $ref: '#/components/schemas/Equations'
+        population:
+          $ref: '#/components/schemas/Population'
+          description: The population values used (the request's, or the study's defaults).
     LoadBody:
       type: string
       description: A body of a leg that a load can act on.
@@ -1934,6 +2093,10 @@ components:
       description: |-
         A generic load case: loads at named body points of either leg, the pelvis
         upright (tilted by `pelvis_tilt_deg`), the legs given a posture or a load solved.
+
+        The fields it shares with [`TaskRequest`] are repeated rather than flattened from
+        a common struct: serde cannot combine `flatten` with `deny_unknown_fields`, and an
+        unknown field must be refused. [`PredictionRequest::common`] reads them as one.
       required:
       - loads
       - posture
@@ -2255,6 +2418,20 @@ components:
             $ref: '#/components/schemas/CoordinateValues'
           propertyNames:
             type: string
+    MomentRisk:
+      type: object
+      description: A moment-based risk and the moment it was read at.
+      required:
+      - risk
+      - input_Nm
+      properties:
+        input_Nm:
+          type: number
+          format: double
+        risk:
+          type: number
+          format: double
+          description: Probability, 0 to 1.
     MuscleForce:
       type: object
       description: One muscle of one leg.
@@ -2708,6 +2885,39 @@ components:
               type: number
               format: double
               description: Moment about world Y (vertical), N m.
+    Population:
+      type: object
+      description: The population the curves are read for; absent fields take the study's values.
+      properties:
+        femur_area_mm2:
+          type: number
+          format: double
+          description: Cross-sectional area of the femoral mid-shaft, mm^2 (default 467.26, a midsize male; 100 to 2000).
+          example: 467.26
+          maximum: 2000
+          minimum: 100
+        hip_abduction_deg:
+          type: number
+          format: double
+          description: Hip abduction angle of the FE model, degrees (default 0; -50 to 50).
+          example: 0.0
+          maximum: 50
+          minimum: -50
+        hip_flexion_deg:
+          type: number
+          format: double
+          description: Hip flexion angle of the FE model, degrees (default 15, the LX FE model's; -30 to 120).
+          example: 15.0
+          maximum: 120
+          minimum: -30
+        stature_cm:
+          type: number
+          format: double
+          description: Stature of the target population, cm (default 178, a midsize male; 100 to 250).
+          example: 178.0
+          maximum: 250
+          minimum: 100
+      additionalProperties: false
     Posture:
       oneOf:
       - $ref: '#/components/schemas/SeedPosture'
@@ -2887,6 +3097,44 @@ components:
         version:
           type: integer
           format: int64
+    RiskCase:
+      type: object
+      description: One FE case's peaks; each is optional, and a risk is given for each one present.
+      properties:
+        femur_moment_Nm:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Peak femoral mid-shaft bending moment, N m, above 0.
+          example: 120.0
+          maximum: 100000
+          exclusiveMinimum: 0
+        hip_force_kN:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Peak force at the hip (femoral head-acetabulum contact), kN, above 0.
+          example: 2.5
+          maximum: 1000
+          exclusiveMinimum: 0
+        id:
+          type:
+          - string
+          - 'null'
+          description: The caller's name for the case, echoed.
+          example: 6 MPa, 5 m/s, with muscle tension
+        knee_force_kN:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Peak knee impact force (impactor-knee contact), kN, above 0.
+          example: 5.0
+          maximum: 1000
+          exclusiveMinimum: 0
+      additionalProperties: false
     RunProgress:
       type: object
       required:

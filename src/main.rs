@@ -68,6 +68,12 @@ enum Command {
         #[arg(long)]
         model: Option<PathBuf>,
     },
+    /// Knee, hip and femur injury risk from FE peaks (the study's equations 5-1 to 5-3; JSON in, JSON on stdout).
+    InjuryRisk {
+        /// Request file (JSON: cases of peak knee force kN, hip force kN, femur moment N m; docs/requests.md), or - for stdin.
+        #[arg(long)]
+        input: PathBuf,
+    },
     /// Regenerate the validation report (Table 4-4, the 144 trials, tuning) into DIR.
     Validate {
         /// Output directory (REPORT.md, TUNING.md, SVG figures, CSV and JSON).
@@ -186,6 +192,7 @@ fn main() -> ExitCode {
             .and_then(|m| cli::read_input(&input).and_then(|t| cli::predict::run(&m, &t).map_err(|e| e.to_string()))),
         Command::ExportFe { input, format, model } => cli::load_model(model.as_deref())
             .and_then(|m| cli::read_input(&input).and_then(|t| cli::export_fe::run(&m, &t, format).map_err(|e| e.to_string()))),
+        Command::InjuryRisk { input } => cli::read_input(&input).and_then(|t| cli::injury_risk::run(&t).map_err(|e| e.to_string())),
         Command::Validate { out, subjects, model } => cli::load_model(model.as_deref()).and_then(|m| {
             let mut progress = |line: &str| eprintln!("validate: {line}");
             legforce::validation::run(&m, &subjects, &out, &mut progress).map(|_| format!("wrote {}", out.join("REPORT.md").display()))

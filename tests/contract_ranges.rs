@@ -77,6 +77,16 @@ fn the_spec_states_the_ranges_the_code_enforces() {
         expect.push(("MvcForces", t.as_str(), legforce::subjects::MVC_FORCE_N));
         expect.push(("MvcForcesGiven", t.as_str(), legforce::subjects::MVC_FORCE_N));
     }
+    use legforce::injury;
+    expect.extend([
+        ("Population", "stature_cm", injury::STATURE_CM),
+        ("Population", "hip_flexion_deg", injury::HIP_FLEXION_DEG),
+        ("Population", "hip_abduction_deg", injury::HIP_ABDUCTION_DEG),
+        ("Population", "femur_area_mm2", injury::FEMUR_AREA_MM2),
+        ("RiskCase", "knee_force_kN", (0.0, injury::FORCE_KN_MAX)),
+        ("RiskCase", "hip_force_kN", (0.0, injury::FORCE_KN_MAX)),
+        ("RiskCase", "femur_moment_Nm", (0.0, injury::MOMENT_NM_MAX)),
+    ]);
     for (name, range) in SEED_RANGES_DEG {
         expect.push(("SeedPosture", name, range));
     }

@@ -37,7 +37,7 @@ fn examples() -> Vec<(String, String, usize)> {
 #[test]
 fn the_page_has_an_example_of_every_input() {
     let kinds: std::collections::BTreeSet<String> = examples().into_iter().map(|e| e.0).collect();
-    for k in ["predict", "service", "moment-arms", "tune"] {
+    for k in ["predict", "service", "moment-arms", "tune", "injury-risk"] {
         assert!(kinds.contains(k), "docs/requests.md has no {k} example");
     }
 }
@@ -69,6 +69,12 @@ fn every_cli_example_matches_the_spec_and_computes() {
                 let out = legforce::tuning::tune_value(&model, &v).unwrap_or_else(|e| panic!("{at}: {e}"));
                 assert_eq!(out["channels"].as_array().unwrap().len(), 8, "{at}: {out}");
                 validate(&out, &component("TuningResult"), &at).unwrap();
+            }
+            "injury-risk" => {
+                validate(&v, &component("InjuryRiskRequest"), &at).unwrap();
+                let req: legforce::injury::InjuryRiskRequest = parse_json(&text).unwrap_or_else(|e| panic!("{at}: {e}"));
+                let r = legforce::injury::injury_risk(&req).unwrap_or_else(|e| panic!("{at}: {e}"));
+                validate(&serde_json::to_value(&r).unwrap(), &component("InjuryRiskResponse"), &at).unwrap();
             }
             "service" => {
                 validate(&v, &component("PredictionRequest"), &at).unwrap();

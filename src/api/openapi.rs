@@ -3,7 +3,7 @@
 //! regenerate with `legforce openapi > openapi.yaml` (or `UPDATE_OPENAPI=1 cargo test --test openapi`).
 
 use super::dto::*;
-use super::handlers::{emg_sessions, health, model, predictions, sessions, strength, subjects, tuning_runs};
+use super::handlers::{emg_sessions, health, injury, model, predictions, sessions, strength, subjects, tuning_runs};
 use utoipa::openapi::path::Operation;
 use utoipa::openapi::response::ResponseBuilder;
 use utoipa::openapi::security::{HttpAuthScheme, HttpBuilder, SecurityScheme};
@@ -29,7 +29,7 @@ Limits: JSON bodies up to 2 MiB (413; POST /v1/subjects/{subject_id}/emg-session
         sessions::create, sessions::list, sessions::get, emg_sessions::create,
         strength::tune_subject, strength::list, strength::current, strength::version, strength::tune_inline,
         tuning_runs::create, tuning_runs::get,
-        predictions::post, predictions::batch,
+        predictions::post, predictions::batch, injury::post,
     ),
     // The moment-arms request and response belong to the CLI (`legforce moment-arms`);
     // they are listed so that clients generated from this document have their types too.

@@ -6,7 +6,7 @@
 //! write: subject, session and profile changes; admin: POST /v1/tuning-runs.
 
 use super::error::ApiError;
-use super::handlers::{emg_sessions, health, model, predictions, sessions, strength, subjects, tuning_runs};
+use super::handlers::{emg_sessions, health, injury, model, predictions, sessions, strength, subjects, tuning_runs};
 use super::state::AppState;
 use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
 use axum::http::header;
@@ -43,6 +43,7 @@ pub fn app(state: AppState) -> Router {
         .route("/v1/tuning-runs/{run_id}", get(tuning_runs::get))
         .route("/v1/predictions", post(predictions::post))
         .route("/v1/predictions:batch", post(predictions::batch))
+        .route("/v1/injury-risk", post(injury::post))
         .fallback(not_found)
         .method_not_allowed_fallback(method_not_allowed)
         .layer(DefaultBodyLimit::max(body_limit))

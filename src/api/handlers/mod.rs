@@ -3,6 +3,7 @@
 
 pub mod emg_sessions;
 pub mod health;
+pub mod injury;
 pub mod model;
 pub mod predictions;
 pub mod sessions;
