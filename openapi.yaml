@@ -2093,10 +2093,6 @@ components:
       description: |-
         A generic load case: loads at named body points of either leg, the pelvis
         upright (tilted by `pelvis_tilt_deg`), the legs given a posture or a load solved.
-
-        The fields it shares with [`TaskRequest`] are repeated rather than flattened from
-        a common struct: serde cannot combine `flatten` with `deny_unknown_fields`, and an
-        unknown field must be refused. [`PredictionRequest::common`] reads them as one.
       required:
       - loads
       - posture

@@ -724,12 +724,13 @@ pub struct TaskRequest {
     pub foot_centre_calcn_m: Option<[f64; 3]>,
 }
 
+// The fields LoadCaseRequest shares with TaskRequest are repeated rather than
+// flattened from a common struct: serde cannot combine `flatten` with
+// `deny_unknown_fields`, and an unknown field must be refused.
+// `PredictionRequest::common` reads them as one.
+
 /// A generic load case: loads at named body points of either leg, the pelvis
 /// upright (tilted by `pelvis_tilt_deg`), the legs given a posture or a load solved.
-///
-/// The fields it shares with [`TaskRequest`] are repeated rather than flattened from
-/// a common struct: serde cannot combine `flatten` with `deny_unknown_fields`, and an
-/// unknown field must be refused. [`PredictionRequest::common`] reads them as one.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
 #[serde(remote = "Self", deny_unknown_fields)]
 pub struct LoadCaseRequest {
