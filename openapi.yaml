@@ -3298,8 +3298,9 @@ components:
     SegmentsCm:
       type: object
       description: |-
-        The three segment lengths between joint centres, cm (the study's Table 3-4),
-        each 0.5 to 2 times the model's baseline (16.7, 39.58 and 43.0 cm).
+        Table 3-4: distances between joint centres, cm. Where a subject enters (a
+        prediction's `subject`, moment arms, tuning) each is 0.5 to 2 times the model's
+        baseline (16.7, 39.58 and 43.0 cm).
       required:
       - hip_to_hip_cm
       - femur_cm
@@ -3308,18 +3309,21 @@ components:
         femur_cm:
           type: number
           format: double
+          description: Hip to knee joint centre.
           example: 42.8
           maximum: 79.16
           minimum: 19.79
         hip_to_hip_cm:
           type: number
           format: double
+          description: Inter H-point (hip joint centre) distance.
           example: 16.7
           maximum: 33.4
           minimum: 8.35
         leg_cm:
           type: number
           format: double
+          description: Knee to ankle joint centre.
           example: 41.2
           maximum: 86
           minimum: 21.5

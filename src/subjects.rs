@@ -58,16 +58,46 @@ pub struct Anthropometry {
     pub hip_breadth_cm: f64,
 }
 
-/// Table 3-4: distances between joint centres.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// Table 3-4: distances between joint centres, cm. Where a subject enters (a
+/// prediction's `subject`, moment arms, tuning) each is 0.5 to 2 times the model's
+/// baseline (16.7, 39.58 and 43.0 cm).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+#[serde(remote = "Self", deny_unknown_fields)]
+#[schema(as = SegmentsCm)]
 pub struct Segments {
     /// Inter H-point (hip joint centre) distance.
+    #[schema(example = 16.7, minimum = 8.35, maximum = 33.4)]
     pub hip_to_hip_cm: f64,
     /// Hip to knee joint centre.
+    #[schema(example = 42.8, minimum = 19.79, maximum = 79.16)]
     pub femur_cm: f64,
     /// Knee to ankle joint centre.
+    #[schema(example = 41.2, minimum = 21.5, maximum = 86.0)]
     pub leg_cm: f64,
+}
+
+impl Segments {
+    /// The rule for a subject's segments: 0.5 to 2 times the model's baseline.
+    pub fn validate(&self, prefix: &str) -> Result<(), crate::input::FieldError> {
+        use crate::model::{scaling::SCALE_RANGE, BASELINE};
+        for (name, x, base_m) in [
+            ("hip_to_hip_cm", self.hip_to_hip_cm, BASELINE.hip_to_hip_m),
+            ("femur_cm", self.femur_cm, BASELINE.femur_m),
+            ("leg_cm", self.leg_cm, BASELINE.leg_m),
+        ] {
+            let base = crate::util::shift10(base_m, 2);
+            let range = (SCALE_RANGE.0 * base, SCALE_RANGE.1 * base);
+            crate::input::check_range(&crate::input::join(prefix, name), x, range, "cm")
+                .map_err(|e| crate::input::FieldError::new(e.field, format!("{} (0.5 to 2 times the model's {base} cm)", e.reason)))?;
+        }
+        Ok(())
+    }
+
+    /// In metres, by a decimal shift (16.7 cm is 0.167 m, not 0.16699999999999998).
+    pub fn metres(&self) -> crate::model::SegmentLengths {
+        use crate::util::shift10;
+        crate::model::SegmentLengths { hip_to_hip_m: shift10(self.hip_to_hip_cm, -2), femur_m: shift10(self.femur_cm, -2), leg_m: shift10(self.leg_cm, -2) }
+    }
 }
 
 /// Table 3-5: peak force of each isometric MVC test, N (0 to 10000).
@@ -873,4 +903,4 @@ mod tests {
 }
 
 // Request structs are read from JSON objects only (see `input::ObjectsOnly`).
-crate::objects_only!(MvcForces);
+crate::objects_only!(Segments, MvcForces);

@@ -92,7 +92,7 @@ pub fn tune_input(subject: &SubjectRow, session: &SessionRow) -> Result<TuningRe
         source: None,
         study: None,
         anthropometry: TuningAnthropometry { mass_kg: a.mass_kg, stature_cm: a.stature_cm, age_yr: None, knee_height_cm: None, buttock_knee_length_cm: None, hip_breadth_cm: None },
-        segments: crate::tasks::request::SegmentsCm { hip_to_hip_cm: a.hip_to_hip_cm, femur_cm: a.femur_cm, leg_cm: a.leg_cm },
+        segments: crate::subjects::Segments { hip_to_hip_cm: a.hip_to_hip_cm, femur_cm: a.femur_cm, leg_cm: a.leg_cm },
         mvc_forces_N: b.mvc_forces_N,
         conditions,
         emg_max: b.emg_max,

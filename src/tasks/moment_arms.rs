@@ -3,7 +3,8 @@
 //! `computeMomentArm`), per coordinate with OpenSim's signs.
 
 use super::conventions::SeedPosture;
-use super::request::{leg_postures, ModelPosture, ModelPostures, ModelConvention, Posture, SegmentsCm};
+use super::request::{leg_postures, ModelConvention, ModelPosture, ModelPostures, Posture};
+use crate::subjects::Segments;
 use super::response::CoordinateValues;
 use crate::geometry::{muscle_geometry, LegPosture, Workspace};
 use crate::input::{nested, nested_message, FieldError};
@@ -20,7 +21,7 @@ use utoipa::ToSchema;
 #[serde(untagged)]
 pub enum SegmentLengthsInput {
     Metres(SegmentLengths),
-    Centimetres(SegmentsCm),
+    Centimetres(Segments),
 }
 
 impl<'de> Deserialize<'de> for SegmentLengthsInput {

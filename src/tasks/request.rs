@@ -15,10 +15,9 @@ use super::loadcase::{LegCase, LoadCase, PlateSupport};
 use crate::geometry::statics::Load;
 use crate::geometry::LegPosture;
 use crate::input::{check_range, join, nested, nested_message, FieldError};
-use crate::model::{Group, Model, SegmentLengths, Side, BASELINE, LEG_COORDINATES, N_COORD};
+use crate::model::{Group, Model, SegmentLengths, Side, N_COORD};
 use crate::recruit::Criterion;
-use crate::subjects::MODEL_MUSCLES;
-use crate::util::shift10;
+use crate::subjects::{Segments, MODEL_MUSCLES};
 use nalgebra::Vector3;
 use serde::de::Error as _;
 use serde::{Deserialize, Deserializer, Serialize};
@@ -91,45 +90,12 @@ impl Anthropometry {
     pub fn validate(&self, prefix: &str) -> Result<(), FieldError> {
         check_range(&join(prefix, "mass_kg"), self.mass_kg, MASS_KG, "kg")?;
         check_range(&join(prefix, "stature_cm"), self.stature_cm, STATURE_CM, "cm")?;
-        SegmentsCm { hip_to_hip_cm: self.hip_to_hip_cm, femur_cm: self.femur_cm, leg_cm: self.leg_cm }.validate(prefix)
+        Segments { hip_to_hip_cm: self.hip_to_hip_cm, femur_cm: self.femur_cm, leg_cm: self.leg_cm }.validate(prefix)
     }
 
     /// The segment lengths in metres.
     pub fn segments(&self) -> SegmentLengths {
-        SegmentsCm { hip_to_hip_cm: self.hip_to_hip_cm, femur_cm: self.femur_cm, leg_cm: self.leg_cm }.metres()
-    }
-}
-
-/// The three segment lengths between joint centres, cm (the study's Table 3-4),
-/// each 0.5 to 2 times the model's baseline (16.7, 39.58 and 43.0 cm).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(remote = "Self", deny_unknown_fields)]
-pub struct SegmentsCm {
-    #[schema(example = 16.7, minimum = 8.35, maximum = 33.4)]
-    pub hip_to_hip_cm: f64,
-    #[schema(example = 42.8, minimum = 19.79, maximum = 79.16)]
-    pub femur_cm: f64,
-    #[schema(example = 41.2, minimum = 21.5, maximum = 86.0)]
-    pub leg_cm: f64,
-}
-
-impl SegmentsCm {
-    pub fn validate(&self, prefix: &str) -> Result<(), FieldError> {
-        for (name, x, base_m) in [
-            ("hip_to_hip_cm", self.hip_to_hip_cm, BASELINE.hip_to_hip_m),
-            ("femur_cm", self.femur_cm, BASELINE.femur_m),
-            ("leg_cm", self.leg_cm, BASELINE.leg_m),
-        ] {
-            let base = shift10(base_m, 2);
-            let range = (SEGMENT_SCALE.0 * base, SEGMENT_SCALE.1 * base);
-            check_range(&join(prefix, name), x, range, "cm").map_err(|e| FieldError::new(e.field, format!("{} (0.5 to 2 times the model's {base} cm)", e.reason)))?;
-        }
-        Ok(())
-    }
-
-    /// In metres, by a decimal shift (16.7 cm is 0.167 m, not 0.16699999999999998).
-    pub fn metres(&self) -> SegmentLengths {
-        SegmentLengths { hip_to_hip_m: shift10(self.hip_to_hip_cm, -2), femur_m: shift10(self.femur_cm, -2), leg_m: shift10(self.leg_cm, -2) }
+        Segments { hip_to_hip_cm: self.hip_to_hip_cm, femur_cm: self.femur_cm, leg_cm: self.leg_cm }.metres()
     }
 }
 
@@ -429,14 +395,9 @@ pub enum Coordinate {
 }
 
 impl Coordinate {
-    pub const ALL: [Coordinate; N_COORD] =
-        [Coordinate::HipFlexion, Coordinate::HipAdduction, Coordinate::HipRotation, Coordinate::KneeAngle, Coordinate::AnkleAngle, Coordinate::SubtalarAngle];
-    /// Position in [`LEG_COORDINATES`].
+    /// Position in [`LEG_COORDINATES`](crate::model::LEG_COORDINATES) (the variants are declared in that order).
     pub fn index(self) -> usize {
         self as usize
-    }
-    pub fn name(self) -> &'static str {
-        LEG_COORDINATES[self.index()]
     }
 }
 
@@ -1021,4 +982,4 @@ pub fn feet(task: Task) -> &'static [(Side, f64)] {
 }
 
 // Request structs are read from JSON objects only (see `input::ObjectsOnly`).
-crate::objects_only!(Anthropometry, SegmentsCm, GroupFactors, Strength, ModelPosture, ModelPostures, ActivationBound, Bounds, LoadInput, TaskRequest, LoadCaseRequest);
+crate::objects_only!(Anthropometry, GroupFactors, Strength, ModelPosture, ModelPostures, ActivationBound, Bounds, LoadInput, TaskRequest, LoadCaseRequest);

@@ -43,12 +43,6 @@ impl<T> Default for PerSide<T> {
 }
 
 impl<T> PerSide<T> {
-    pub fn get(&self, side: Side) -> Option<&T> {
-        match side {
-            Side::Right => self.right.as_ref(),
-            Side::Left => self.left.as_ref(),
-        }
-    }
     fn set(&mut self, side: Side, value: T) {
         match side {
             Side::Right => self.right = Some(value),
@@ -266,8 +260,4 @@ impl Prediction {
         p
     }
 
-    /// The muscle named `name` on `side`.
-    pub fn muscle(&self, side: Side, name: &str) -> Option<&MuscleForce> {
-        self.muscles.iter().find(|m| m.side == side && m.name == name)
-    }
 }

@@ -41,7 +41,8 @@ pub mod report;
 
 use crate::geometry::Workspace;
 use crate::input::{self, join, FieldError};
-use crate::tasks::request::{Anthropometry, SegmentsCm};
+use crate::subjects::Segments;
+use crate::tasks::request::Anthropometry;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use utoipa::ToSchema;
@@ -359,6 +360,24 @@ pub struct TunedGroupFactors {
     pub hip_adductors: f64,
 }
 
+impl TunedGroupFactors {
+    pub fn get(&self, g: Group) -> f64 {
+        match g {
+            Group::KneeFlexors => self.knee_flexors,
+            Group::KneeExtensors => self.knee_extensors,
+            Group::HipAbductors => self.hip_abductors,
+            Group::HipAdductors => self.hip_adductors,
+        }
+    }
+}
+
+/// A profile's factors as a request's strength groups (all four given).
+impl From<TunedGroupFactors> for crate::tasks::request::GroupFactors {
+    fn from(t: TunedGroupFactors) -> Self {
+        crate::tasks::request::GroupFactors::all(|g| t.get(g))
+    }
+}
+
 /// One EMG channel's comparison in the tuning.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
 pub struct TuningChannel {
@@ -457,7 +476,7 @@ pub struct TuningRequest {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub study: Option<BTreeMap<String, Value>>,
     pub anthropometry: TuningAnthropometry,
-    pub segments: SegmentsCm,
+    pub segments: Segments,
     /// Peak force of each MVC test, N (0 to 10000); a test left out cannot tune its channels.
     pub mvc_forces_N: MvcForcesGiven,
     /// The braking/bracing conditions a channel's maximum may have come from.

@@ -45,13 +45,7 @@ pub async fn resolve(app: &AppState, req: &mut PredictionRequest) -> Result<Opti
     })?;
     let factors: crate::api::dto::TunedGroupFactors = serde_json::from_value(profile.group_factors.clone())
         .map_err(|e| ApiError::Internal(format!("profile {}: stored group factors: {e}", profile.id)))?;
-    let groups = GroupFactors {
-        knee_flexors: Some(factors.knee_flexors),
-        knee_extensors: Some(factors.knee_extensors),
-        hip_abductors: Some(factors.hip_abductors),
-        hip_adductors: Some(factors.hip_adductors),
-    };
-    req.substitute(subject.anthropometry.clone(), Strength { groups: Some(groups), ..Strength::default() });
+    req.substitute(subject.anthropometry.clone(), Strength { groups: Some(GroupFactors::from(factors)), ..Strength::default() });
     Ok(Some(ProfileUsed { subject_id, profile_id: profile.id, version: profile.version }))
 }
 
