@@ -6,8 +6,8 @@
 
 use crate::tasks::request::SeatModel;
 use super::capacity::{baseline_strengths, knee_capacity, AnkleIn, KneeAction};
-use super::mvc::BeltPositions;
-use super::{parse_input, tune, TuningResult, GROUP_CHANNELS, TUNING_CHANNELS};
+use super::mvc::{BeltPositions, DEFAULT_BELT_FRACTION};
+use super::{parse_input, tune, TuningResult, AT_LEVEL_REL_TOL, GROUP_CHANNELS, IDLE_REL, TUNING_CHANNELS};
 use crate::geometry::Workspace;
 use crate::model::{Group, Model};
 use crate::subjects::{self, EmgChannel, SubjectFile};
@@ -352,6 +352,57 @@ fn appendix_d_repeats(subjects: &[SubjectTuning]) -> (usize, usize) {
     (gmed_al, bf)
 }
 
+/// A group factor that moves by more than this with the seat removed counts as changed.
+const SEAT_CHANGE: f64 = 1e-6;
+
+/// What the hip abduction MVC test asks of gait2392: its largest level over the subjects and
+/// the GMED/GMAX parts idle in it (activation <= [`IDLE_REL`] x beta), with how many of the
+/// subjects tested leave each idle.
+fn hip_abduction_sentence(subjects: &[SubjectTuning]) -> String {
+    let trial = "hip_abduction";
+    let tested: Vec<&SubjectTuning> = subjects.iter().filter(|s| s.result.trials.iter().any(|t| t.trial == trial)).collect();
+    let top = tested.iter().filter_map(|s| s.result.trials.iter().find(|t| t.trial == trial)).map(|t| t.beta).fold(f64::NAN, f64::max);
+    // (part, subjects whose hip abduction test solved it, subjects in which it was idle)
+    let mut parts: Vec<(String, usize, usize)> = Vec::new();
+    for s in &tested {
+        let mut seen: Vec<&str> = Vec::new();
+        for c in s.result.channels.iter().filter(|c| c.trial == trial && matches!(c.channel, "GMED" | "GMAX")) {
+            for (name, a) in &c.muscles {
+                if seen.contains(&name.as_str()) {
+                    continue;
+                }
+                seen.push(name);
+                let i = parts.iter().position(|(n, _, _)| n == name).unwrap_or_else(|| {
+                    parts.push((name.clone(), 0, 0));
+                    parts.len() - 1
+                });
+                parts[i].1 += 1;
+                parts[i].2 += (*a <= IDLE_REL * c.beta) as usize;
+            }
+        }
+    }
+    let idle: Vec<String> = parts.iter().filter(|p| p.2 > 0).map(|(n, t, k)| format!("{n} in {k} of {t}")).collect();
+    let parts = if idle.is_empty() {
+        "no GMED or GMAX part idle".to_string()
+    } else {
+        format!("idle: {} (subjects whose test has the part's channel), so the strength-weighted GMED and GMAX activations sit below beta", idle.join(", "))
+    };
+    format!("in gait2392 at 90 deg hip flexion the hip abduction test needs high levels (beta up to {top:.2} over the {} subjects tested; {parts})", tested.len())
+}
+
+/// The first subject whose Appendix D gives BFLH and BFSH the same model value from two
+/// different trials, as an example (empty when none does).
+fn appendix_d_example(subjects: &[SubjectTuning]) -> String {
+    subjects
+        .iter()
+        .find_map(|s| {
+            let d = s.study.study.appendix_d.as_ref()?;
+            (d.bflh.model == d.bfsh.model && d.bflh.trial != d.bfsh.trial)
+                .then(|| format!(" (e.g. {}: BFLH from {}, BFSH from {}, both {:.2})", s.id, d.bflh.trial, d.bfsh.trial, d.bflh.model))
+        })
+        .unwrap_or_default()
+}
+
 fn markdown(r: &ReportSummary) -> String {
     let mut m = String::new();
     let n = r.subjects.len();
@@ -359,17 +410,17 @@ fn markdown(r: &ReportSummary) -> String {
     let _ = writeln!(m, "Written by `legforce::tuning::report::write`. Each subject is tuned as in the study's section 4.3: every Appendix D channel's maximum-EMG trial simulated on the model scaled to the subject (segments of Table 3-4, mass of Table 3-1) with the BASELINE strengths of Table A1 and min/max recruitment; ratio = model activation / measured activation; group factors are Table 4-1's averages of the ratios (knee flexors BFLH, BFSH; knee extensors RF, VL, VM; hip abductors GMED, GMAX; hip adductors AL). Nothing here is fitted to Table 4-2.\n");
     let _ = writeln!(m, "## Conventions\n");
     let _ = writeln!(m, "- MVC tests (section 3.2.3): seated, torso on the 100 deg seatback (pelvis_tilt +10 deg), torso-thigh 90 deg (hip_flexion 90, so the thigh points about 10 deg above horizontal), knee 90 deg (knee_angle -90), no splay (hip_adduction 0), hip_rotation 0; ankle neutral (ankle_angle 0; the study does not give it), subtalar 0. Gravity on.");
-    let _ = writeln!(m, "- Belt force = Table 3-5 peak force, opposing the subject: knee extension -X and flexion +X on the tibia; hip extension +Y and flexion -Y on the femur; hip adduction +Z (outward) and abduction -Z (inward) on the femur. Belts at 0.9 of the segment's joint-to-joint line from the proximal joint (tibia: knee to ankle centre; femur: hip to knee centre).");
+    let _ = writeln!(m, "- Belt force = Table 3-5 peak force, opposing the subject: knee extension -X and flexion +X on the tibia; hip extension +Y and flexion -Y on the femur; hip adduction +Z (outward) and abduction -Z (inward) on the femur. Belts at {DEFAULT_BELT_FRACTION} of the segment's joint-to-joint line from the proximal joint (tibia: knee to ankle centre; femur: hip to knee centre).");
     let _ = writeln!(m, "- Supports (free generalized reactions of the rig): knee tests hip_flexion, hip_adduction, hip_rotation; hip flexion/extension hip_adduction, hip_rotation; hip ab/adduction hip_flexion, hip_rotation. Knee, ankle and subtalar are the muscles'.");
     let _ = writeln!(m, "- Braking trials named by Appendix D (\"knee 90 Max. (one-foot)\", \"(braking)\") use the prediction conventions (`tasks::request::parse` of a one-foot braking request from the subject's Appendix C condition; default supports hip_adduction, hip_rotation).");
-    let _ = writeln!(m, "- GMED and GMAX: the strength-weighted mean activation of the model's three parts (total force over total strength), as `tasks::channels` defines it. A channel is *at level* when its activation is within 1e-4 (relative) of the trial's min/max level beta.\n");
+    let _ = writeln!(m, "- GMED and GMAX: the strength-weighted mean activation of the model's three parts (total force over total strength), as `tasks::channels` defines it. A channel is *at level* when its activation is within {AT_LEVEL_REL_TOL:e} (relative) of the trial's min/max level beta.\n");
 
     let _ = writeln!(m, "- The seat (REPORT.md, section 1b): the braking trials are solved with the default push-only seat under the thigh, and the hip extension test with the rig's seat (`tuning::mvc::seat`: in hip flexion the thigh lifts off it; in the other tests hip_flexion is a support already). What the seat changes, against tuning without it (`\"seat\": \"none\"`):\n");
-    let _ = writeln!(m, "| group | subjects whose factor changes (more than 1e-6) | largest change | mean factor with the seat | mean factor without | Pearson r with Table 4-2, without |\n|---|---|---|---|---|---|");
+    let _ = writeln!(m, "| group | subjects whose factor changes (more than {SEAT_CHANGE:e}) | largest change | mean factor with the seat | mean factor without | Pearson r with Table 4-2, without |\n|---|---|---|---|---|---|");
     for (g, _) in GROUP_CHANNELS.iter() {
         let with: Vec<f64> = r.subjects.iter().map(|s| s.result.factor(*g)).collect();
         let without: Vec<f64> = r.subjects.iter().map(|s| s.without_seat.iter().find(|(h, _)| h == g).map_or(f64::NAN, |x| x.1)).collect();
-        let changed = with.iter().zip(&without).filter(|(a, b)| (*a - *b).abs() > 1e-6).count();
+        let changed = with.iter().zip(&without).filter(|(a, b)| (*a - *b).abs() > SEAT_CHANGE).count();
         let largest = with.iter().zip(&without).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
         let theirs: Vec<f64> = r.subjects.iter().map(|s| study_factor(&s.study, *g)).collect();
         let _ = writeln!(m, "| {} | {changed} of {n} | {largest:.3} | {:.3} | {:.3} | {:.3} |", g.name(), mean(&with), mean(&without), pearson(&without, &theirs));
@@ -383,7 +434,7 @@ fn markdown(r: &ReportSummary) -> String {
         let _ = writeln!(m, "| {} | {:.3} | {:.3} | {:.3} | {:.2} |", g.name(), rr, ours, theirs, ours / theirs);
     }
     let _ = writeln!(m, "\n![factors vs Table 4-2](factors_vs_table_4_2.svg)\n");
-    let _ = writeln!(m, "The mean knee factors are larger than the study's because gait2392's knee muscles have less moment capacity per unit activation than AnyBody's leg (see *Knee capacity* below): the same subject force needs a higher activation, so the ratio is higher. The ranking of subjects (the correlation) is what the tuning transfers. The hip groups follow Table 4-2 less closely: in gait2392 at 90 deg hip flexion the hip abduction test needs high levels (beta up to about 3.6; GluteusMedius1 and GluteusMaximus3 idle, so the strength-weighted GMED and GMAX activations sit below beta), and hip channels whose trial is a knee test or a braking trial can be idle (listed under Warnings; a group left without channels is 1.0). The hip capacities are not analysed here.\n");
+    let _ = writeln!(m, "The mean knee factors are larger than the study's because gait2392's knee muscles have less moment capacity per unit activation than AnyBody's leg (see *Knee capacity* below): the same subject force needs a higher activation, so the ratio is higher. The ranking of subjects (the correlation) is what the tuning transfers. The hip groups follow Table 4-2 less closely: {}, and hip channels whose trial is a knee test or a braking trial can be idle (listed under Warnings; a group left without channels is 1.0). The hip capacities are not analysed here.\n", hip_abduction_sentence(&r.subjects));
     let _ = writeln!(m, "| subject | knee_flexors | Table 4-2 | knee_extensors | Table 4-2 | hip_abductors | Table 4-2 | hip_adductors | Table 4-2 |");
     let _ = writeln!(m, "|---|---|---|---|---|---|---|---|---|");
     for s in &r.subjects {
@@ -396,7 +447,7 @@ fn markdown(r: &ReportSummary) -> String {
 
     let _ = writeln!(m, "\n## Channels against Appendix D\n");
     let (ga, bf) = appendix_d_repeats(&r.subjects);
-    let _ = writeln!(m, "Appendix D's Model column repeats values across channels: GMED equals AL for {ga} of {n} subjects and BFLH equals BFSH for {bf} of {n}, even where the two channels come from different trials (e.g. subject 6: BFLH from knee flexion, BFSH from hip flexion, both 0.31). The study's model values therefore look like one number per group (or per trial level) rather than per-muscle activations; our values are per channel.\n");
+    let _ = writeln!(m, "Appendix D's Model column repeats values across channels: GMED equals AL for {ga} of {n} subjects and BFLH equals BFSH for {bf} of {n}, even where the two channels come from different trials{}. The study's model values therefore look like one number per group (or per trial level) rather than per-muscle activations; our values are per channel.\n", appendix_d_example(&r.subjects));
     let _ = writeln!(m, "| subject | channel | trial | measured | model | ratio | at level | beta | App. D model | App. D ratio |");
     let _ = writeln!(m, "|---|---|---|---|---|---|---|---|---|---|");
     for s in &r.subjects {
@@ -442,7 +493,9 @@ fn markdown(r: &ReportSummary) -> String {
         }
         let _ = writeln!(m);
     }
-    let _ = writeln!(m, "\nThe belt acts through its lever arm: moving it from 0.9 to 0.8 (1.0) of the segment scales an MVC test's moment by about 0.89 (1.11) and the ratios of that test's channels nearly in proportion (gravity and the coupled knee translation aside). The correlation barely moves, since every subject's lever changes by the same fraction.\n");
+    let f0 = DEFAULT_BELT_FRACTION;
+    let (lo, hi) = (BELT_SENSITIVITY[0], BELT_SENSITIVITY[BELT_SENSITIVITY.len() - 1]);
+    let _ = writeln!(m, "\nThe belt acts through its lever arm: moving it from {f0:.1} to {lo:.1} ({hi:.1}) of the segment scales an MVC test's moment by about {:.2} ({:.2}) and the ratios of that test's channels nearly in proportion (gravity and the coupled knee translation aside). The correlation barely moves, since every subject's lever changes by the same fraction.\n", lo / f0, hi / f0);
     let _ = writeln!(m, "![belt sensitivity](belt_sensitivity.svg)\n");
 
     let _ = writeln!(m, "## Knee capacity\n");
