@@ -627,6 +627,7 @@ pub struct StudyTables {
     pub table_4_2: Table42,
     pub table_4_3: Table43,
     pub table_4_4: Table44,
+    pub table_a2: TableA2,
 }
 
 /// Printed Mean and sd (sample standard deviation) rows of a per-subject table.
@@ -739,6 +740,58 @@ pub struct Table44 {
     pub table_order: Vec<String>,
     /// model muscle name -> row.
     pub muscles: BTreeMap<String, Table44Muscle>,
+}
+
+/// Table A2: the muscles' characteristic curves (after Delp 1990), as `*MAT_156` takes them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TableA2 {
+    pub source: String,
+    pub after: String,
+    pub curves: TableA2Curves,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TableA2Curves {
+    /// Active force over strength against stretch ratio l/l0.
+    pub active_force_length: TableA2Curve,
+    /// Active force over strength against strain rate over its maximum (lengthening > 0).
+    pub active_force_velocity: TableA2Curve,
+    /// Passive force over strength against stretch ratio l/l0.
+    pub passive_force_length: TableA2Curve,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TableA2Curve {
+    /// The column's printed heading.
+    pub table_column: String,
+    /// What the abscissa is (the printed caption says strain; the numbers are stretch ratios).
+    pub x: String,
+    pub y: String,
+    /// (x, y) as printed, x increasing.
+    pub points: Vec<[f64; 2]>,
+}
+
+impl TableA2Curves {
+    pub fn named(&self) -> [(&'static str, &TableA2Curve); 3] {
+        [("active_force_length", &self.active_force_length), ("active_force_velocity", &self.active_force_velocity), ("passive_force_length", &self.passive_force_length)]
+    }
+}
+
+/// The study's tables as committed (`subjects/study_tables.json`), in the binary.
+pub const EMBEDDED_STUDY_TABLES: &str = include_str!("../subjects/study_tables.json");
+
+/// [`EMBEDDED_STUDY_TABLES`], parsed and validated once.
+pub fn embedded_study_tables() -> &'static StudyTables {
+    static TABLES: std::sync::OnceLock<StudyTables> = std::sync::OnceLock::new();
+    TABLES.get_or_init(|| {
+        let path = Path::new("subjects/study_tables.json (embedded)");
+        let t: StudyTables = serde_json::from_str(EMBEDDED_STUDY_TABLES).expect("the committed study_tables.json parses");
+        t.validate(path).expect("the committed study_tables.json is valid");
+        t
+    })
 }
 
 fn check_maximal_keys<T>(v: &V<'_>, field: &str, m: &BTreeMap<String, T>) -> Result<(), SubjectError> {
@@ -858,6 +911,19 @@ impl StudyTables {
             check_maximal_keys(&v, &format!("{p}.forces_N"), &row.forces_n)?;
             for (c, x) in &row.forces_n {
                 v.nonneg(&format!("{p}.forces_N.{c}"), *x, "force")?;
+            }
+        }
+        for (name, c) in self.table_a2.curves.named() {
+            let p = format!("table_a2.curves.{name}.points");
+            if c.points.len() < 2 {
+                return Err(v.err(p, "want at least 2 points"));
+            }
+            for (i, [x, y]) in c.points.iter().enumerate() {
+                v.finite(&format!("{p}[{i}][0]"), *x)?;
+                v.nonneg(&format!("{p}[{i}][1]"), *y, "force ratio")?;
+                if i > 0 && *x <= c.points[i - 1][0] {
+                    return Err(v.err(format!("{p}[{i}][0]"), "abscissae must increase"));
+                }
             }
         }
         Ok(())

@@ -219,7 +219,11 @@ fn every_data_card_is_in_fixed_columns() {
 fn ids_start_after_the_offset_and_follow_the_muscle_not_the_list() {
     let model = Model::embedded();
     let text = prediction_text();
-    let full = curves(&export_fe::run(&model, &text, Format::Lsdyna, &deck_options()).unwrap());
+    let mut full = curves(&export_fe::run(&model, &text, Format::Lsdyna, &deck_options()).unwrap());
+    // With *MAT_MUSCLE, Table A2's three shared curves follow the 140 per-muscle ids.
+    let a2: BTreeSet<u32> = full.iter().filter(|(t, _)| t.starts_with("TableA2_")).map(|(_, c)| c.0).collect();
+    assert_eq!(a2, (5141..=5143).collect::<BTreeSet<u32>>());
+    full.retain(|t, _| !t.starts_with("TableA2_"));
     let ids: BTreeSet<u32> = full.values().map(|c| c.0).collect();
     assert_eq!(ids, (5001..=5070).collect::<BTreeSet<u32>>());
     assert_eq!(full["Soleus_right"].0, 5001, "Table A1's first row");
@@ -229,7 +233,8 @@ fn ids_start_after_the_offset_and_follow_the_muscle_not_the_list() {
     let ms: Vec<Value> = p["muscles"].as_array().unwrap().iter().rev().step_by(2).cloned().collect();
     let kept = ms.len();
     p["muscles"] = Value::Array(ms);
-    let filtered = curves(&export_fe::run(&model, &p.to_string(), Format::Lsdyna, &Options { legs: Legs::Solved, ..deck_options() }).unwrap());
+    let mut filtered = curves(&export_fe::run(&model, &p.to_string(), Format::Lsdyna, &Options { legs: Legs::Solved, ..deck_options() }).unwrap());
+    filtered.retain(|t, _| !t.starts_with("TableA2_"));
     assert_eq!(filtered.len(), kept);
     for (title, (id, _)) in &filtered {
         assert_eq!(*id, full[title].0, "{title}");
@@ -280,6 +285,10 @@ fn mat_muscle_cards_reference_every_curve_with_the_table_a1_stress() {
         assert!(c2[0] < 0.0, "ALM < 0 names a curve");
         referenced.insert((-c2[0]) as u32);
         assert_eq!(c1[0], -c2[0], "material id = its curve id");
+        assert_eq!(c2[1], 1.0, "SFR constant");
+        // SVS, SVR, SSP: Table A2's active force-length, force-velocity and passive curves.
+        assert_eq!(&c2[2..5], &[-5141.0, -5142.0, -5143.0], "{title:?}");
+        referenced.extend(c2[2..5].iter().map(|x| (-x) as u32));
         let title = title.unwrap();
         let (name, side) = title.rsplit_once('_').unwrap();
         let m = &model.muscles[model.muscle_index(if side == "left" { Side::Left } else { Side::Right }, name).unwrap()];
@@ -290,6 +299,28 @@ fn mat_muscle_cards_reference_every_curve_with_the_table_a1_stress() {
     }
     assert_eq!(n, 70);
     assert_eq!(referenced, defined, "every curve referenced, every reference defined");
+}
+
+/// The deck's Table A2 curves are the table's points as printed (values typed here from the
+/// dissertation's Appendix A, independently of the extraction tool), unit-free in either system.
+#[test]
+fn table_a2_curves_are_the_printed_points_whatever_the_units() {
+    let model = Model::embedded();
+    let text = prediction_text();
+    for units in [Units::SN, Units::MmMsKgKn] {
+        let c = curves(&export_fe::run(&model, &text, Format::Lsdyna, &Options { units, ..deck_options() }).unwrap());
+        let (fl, fv, pe) = (&c["TableA2_active_force_length"].1, &c["TableA2_active_force_velocity"].1, &c["TableA2_passive_force_length"].1);
+        assert_eq!((fl.len(), fv.len(), pe.len()), (17, 41, 13));
+        // Spot points of each column: (1.045, 0.993333) the active peak; (0, 1) isometric; (1.5, 1.17) passive.
+        assert!(fl.contains(&(1.045, 0.993333)) && fl.contains(&(0.40350, 0.0)) && fl[0] == (-5.0, 0.0));
+        assert!(fv.contains(&(0.0, 1.0)) && fv.contains(&(-0.5, 0.166667)) && fv.last() == Some(&(1.0, 1.774455)));
+        assert!(pe.contains(&(1.5, 1.17)) && pe.contains(&(1.0, 0.0)) && pe.last() == Some(&(5.0, 2.0)));
+        // Shape: active force only strictly between 0.4035 and 1.61875 l0; the passive force is zero up to l0 and never falls.
+        assert!(fl.iter().all(|&(x, y)| (y == 0.0) == !(0.4035 < x && x < 1.61875)), "{fl:?}");
+        assert!(pe.iter().all(|&(x, y)| x > 1.0 || y == 0.0) && pe.windows(2).all(|w| w[1].1 >= w[0].1));
+    }
+    let json: Value = serde_json::from_str(&export_fe::run(&model, &text, Format::Json, &deck_options()).unwrap()).unwrap();
+    assert_eq!(json["table_a2_curve_ids"], serde_json::json!({"active_force_length": 5141, "active_force_velocity": 5142, "passive_force_length": 5143}));
 }
 
 #[test]

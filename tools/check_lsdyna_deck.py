@@ -17,10 +17,10 @@ class, so those blocks come back raw and are read here in 10-character fields);
 no reference to an undefined curve; with --json, each activation curve's held
 value equals activation_table_a1 and its id the JSON's curve_id.
 When dynars (PyPI) is importable too, the deck is also read with it: its
-reference and duplicate-id rules must give no error, and the ALM it reads for
-each *MAT_MUSCLE must name a defined curve. (dynars 1.1.0 does not count ALM as
-a curve reference, so its "curve defined but never referenced" warnings are
-printed, not counted as findings.)
+reference and duplicate-id rules must give no error, and the ALM (and negative
+SVS, SVR, SSP) it reads for each *MAT_MUSCLE must name a defined curve. (dynars
+1.1.0 does not count these real fields as curve references, so its "curve defined
+but never referenced" warnings are printed, not counted as findings.)
 Exit 0 when all hold, 1 on a finding, 2 when dynakw is not installed.
 """
 import argparse
@@ -128,6 +128,10 @@ def check(deck_path, json_path=None):
             alm = m.field("alm")
             if alm is None or int(-alm) not in curves:
                 findings.append(f"dynars: material {m.id} ALM {alm} names no curve")
+            for f in ("svs", "svr", "ssp"):
+                x = m.field(f)
+                if x is not None and x < 0 and int(-x) not in curves:
+                    findings.append(f"dynars: material {m.id} {f.upper()} {x} names no curve")
         masses = deck.table("ELEMENT_MASS_PART") if "*ELEMENT_MASS_PART" in kinds else None
         if masses is not None:
             pids, fin = [int(p) for p in masses["PID"]], [float(m) for m in masses["FINMASS"]]
@@ -135,8 +139,8 @@ def check(deck_path, json_path=None):
             if any(p <= 0 for p in pids) or any(not m > 0 for m in fin):
                 findings.append("dynars: *ELEMENT_MASS_PART with a part id or final mass not positive")
         if mats and dead_curves:
-            print("  dynars: its reference rule does not follow *MAT_156's ALM < 0 = curve id (ALM is a real field);"
-                  " the ALM values it reads all name curves above, so these warnings are not findings here")
+            print("  dynars: its reference rule does not follow *MAT_156's ALM/SVS/SVR/SSP < 0 = curve id (real fields);"
+                  " the values it reads all name curves above, so these warnings are not findings here")
 
     ids = sorted(curves)
     times = sorted({round(p[0], 9) for _, pts in curves.values() for p in pts})

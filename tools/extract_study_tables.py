@@ -370,6 +370,8 @@ def extract(doc):
     t43 = parse_table_4_3(doc)
     # ----- Table 4-4 -----
     t44 = parse_table_4_4(doc)
+    # ----- Table A2 -----
+    ta2 = parse_table_a2(doc)
 
     avg_conds = []
     for task in TASKS:
@@ -489,6 +491,7 @@ def extract(doc):
         },
         "table_4_3": t43,
         "table_4_4": t44,
+        "table_a2": ta2,
     }
     return subjects, average, study
 
@@ -672,6 +675,40 @@ def parse_table_4_4(doc):
         "table_order": printed_order,
         "muscles": muscles,
     }
+
+# Table A2's three columns, in printed order, with what their numbers are. The caption calls
+# the abscissae strain and strain rate, but the active curve is zero below 0.4 and peaks at
+# 1.0 and the passive one starts at 1.0: they are Delp's (1990) normalized lengths (stretch
+# l/l0); the velocity column runs from -1 to 1: strain rate over its maximum. The ordinate is
+# force over Table A1 strength, as the caption says.
+TABLE_A2_COLUMNS = [
+    ("active_force_length", "Active Strain vs. Normal Force", "stretch ratio l/l0"),
+    ("active_force_velocity", "Active Strain Rate vs. Normal Force", "strain rate / maximum strain rate (lengthening > 0)"),
+    ("passive_force_length", "Passive Strain vs. Normal Force", "stretch ratio l/l0"),
+]
+
+A2_POINT = re.compile(r"^\(\s*(-?[0-9.]+)\s*,\s*(-?[0-9.]+)\s*\)$")
+
+
+def parse_table_a2(doc):
+    rows = doc.rows("A2")
+    header = [c.strip() for c in rows[0]]
+    if header[:3] != [c[1] for c in TABLE_A2_COLUMNS]:
+        sys.exit("table A2: header %r, expected %r" % (header, [c[1] for c in TABLE_A2_COLUMNS]))
+    points = [[] for _ in TABLE_A2_COLUMNS]
+    for cells in rows[1:]:
+        for j in range(len(TABLE_A2_COLUMNS)):
+            cell = cells[j].strip() if j < len(cells) else ""
+            if not cell:
+                continue
+            m = A2_POINT.match(cell)
+            if not m:
+                sys.exit("table A2 column %d: not a point: %r" % (j + 1, cell))
+            points[j].append([num(m.group(1), "A2"), num(m.group(2), "A2")])
+    curves = {}
+    for (key, printed, abscissa), pts in zip(TABLE_A2_COLUMNS, points):
+        curves[key] = {"table_column": printed, "x": abscissa, "y": "force / Table A1 strength", "points": pts}
+    return {"source": src("A2"), "after": "Delp (1990)", "curves": curves}
 
 
 # ---------------------------------------------------------------------------

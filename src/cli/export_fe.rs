@@ -11,13 +11,15 @@
 //! of activation per muscle (0 until `--t0`, a ramp to the target over `--ramp`,
 //! 30 ms by default as Figure 5-2, held to 1 s), optionally a force curve beside
 //! it (`--force-curves`), a `*MAT_MUSCLE` (`*MAT_156`) card per muscle that
-//! references its activation curve (`--mat-muscle`), and `*ELEMENT_MASS_PART`
+//! references its activation curve and the study's Table A2 characteristic
+//! curves (`--mat-muscle`), and `*ELEMENT_MASS_PART`
 //! for the muscles an `--id-map` gives a host part for. Units by `--units`.
 //!
 //! Ids are fixed per muscle and side, whatever the list's order or filter: the
 //! index k is the muscle's row in Table A1 order, right leg 1..35, left 36..70;
 //! activation curve and material id = offset + k, force curve id = offset + 70 + k
-//! (`--id-offset`, default 1000: curves 1001..1070 as before).
+//! (`--id-offset`, default 1000: curves 1001..1070 as before); with `--mat-muscle`
+//! the three Table A2 curves shared by every card are offset + 141, 142, 143.
 //!
 //! One-foot braking solves the right leg only; the study applied the right leg's
 //! forces to both legs of its FE model ("to prevent instability", section 5.2.1),
@@ -26,6 +28,7 @@
 
 use crate::input::{self, FieldError};
 use crate::model::{Model, Side};
+use crate::subjects::TableA2Curve;
 use crate::tasks::{self, MassBasis, Prediction, PredictionRequest};
 use serde::Deserialize;
 use serde_json::{json, Value};
@@ -50,10 +53,14 @@ pub const DENSITY_KG_M3: f64 = 1056.0;
 pub const MAT156_SNO: f64 = 1.0;
 /// SRM: maximum strain rate, 10 optimal fibre lengths per second (Delp 1990 / Zajac 1989 vmax = 10 l0/s), per s.
 pub const MAT156_SRM_PER_S: f64 = 10.0;
-/// SSM: strain at which the parallel element reaches the peak isometric stress, 0.6 (Thelen 2003, young adults).
+/// SSM: strain at which the parallel element reaches the peak isometric stress, 0.6 (Thelen 2003,
+/// young adults). LS-DYNA reads SSM and CER only when SSP = 0; with Table A2's passive curve as
+/// SSP they are written for a reader who switches back to the exponential law.
 pub const MAT156_SSM: f64 = 0.6;
 /// CER: exponential shape constant of the parallel element, 5 (Thelen 2003's k_PE, young adults).
 pub const MAT156_CER: f64 = 5.0;
+/// The Table A2 curves follow the per-muscle ids: offset + 4 x 35 + 1, 2, 3 (SVS, SVR, SSP).
+pub const TABLE_A2_FIRST: u32 = 4 * PER_LEG + 1;
 /// DMP: damping constant, 0 (none; the study gives none).
 pub const MAT156_DMP: f64 = 0.0;
 
@@ -217,7 +224,7 @@ impl Options {
         if self.t0_ms + self.ramp_ms >= end_ms {
             return Err(FieldError::new("--t0", format!("t0 + ramp must end before the curve's end, {end_ms} ms")));
         }
-        if self.id_offset > 99_999_999 - 2 * 2 * PER_LEG {
+        if self.id_offset > 99_999_999 - (TABLE_A2_FIRST + 2) {
             return Err(FieldError::new("--id-offset", "ids must stay below 100000000 (8 digits)"));
         }
         if self.mat_muscle && self.force_curves {
@@ -343,7 +350,7 @@ pub fn muscles(model: &Model, prediction: &Prediction, options: &Options) -> Res
 }
 
 pub fn to_json(ms: &[FeMuscle], options: &Options) -> Value {
-    json!({
+    let mut v = json!({
         "ramp_s": options.ramp_s(),
         "t0_s": options.t0_s(),
         "mass_basis": options.mass_basis.name(),
@@ -361,7 +368,11 @@ pub fn to_json(ms: &[FeMuscle], options: &Options) -> Value {
             v
         }).collect::<Vec<_>>(),
         "total_mass_kg": ms.iter().map(|m| m.mass_kg).sum::<f64>(),
-    })
+    });
+    if options.mat_muscle {
+        v["table_a2_curve_ids"] = Value::Object(table_a2_curves(options).iter().map(|(id, name, _)| (name.to_string(), json!(id))).collect());
+    }
+    v
 }
 
 /// A real in a fixed 10-character field (LS-DYNA's default format), at most 9
@@ -418,6 +429,14 @@ fn profile(options: &Options, target: f64) -> Vec<(f64, f64)> {
     pts.push((u.time(t1), target));
     pts.push((u.time(end), target));
     pts
+}
+
+/// Table A2's curves with their deck ids, in card order SVS, SVR, SSP. The ordinates are
+/// force over strength and the abscissae dimensionless, so no unit system changes them.
+fn table_a2_curves(options: &Options) -> [(u32, &'static str, &'static TableA2Curve); 3] {
+    let c = &crate::subjects::embedded_study_tables().table_a2.curves;
+    let id = |i: u32| options.id_offset + TABLE_A2_FIRST + i;
+    [(id(0), "active_force_length", &c.active_force_length), (id(1), "active_force_velocity", &c.active_force_velocity), (id(2), "passive_force_length", &c.passive_force_length)]
 }
 
 /// The LS-DYNA keyword file.
@@ -480,12 +499,24 @@ pub fn to_lsdyna(ms: &[FeMuscle], options: &Options) -> String {
         writeln!(s, "$ PIS = Table A1 strength / PCSA: give the truss the PCSA as its area (*SECTION_BEAM, ELFORM 3)").unwrap();
         writeln!(s, "$ and the full activation gives the Table A1 strength. RO 1056 kg/m^3 (Wickiewicz et al. 1983).").unwrap();
         writeln!(s, "$ SNO 1 (unstretched), SRM 10 l0/s (Delp 1990), SSM 0.6 and CER 5 (Thelen 2003), DMP 0;").unwrap();
-        writeln!(s, "$ SFR, SVS, SVR constant 1 (the study's Appendix A curves are not reproduced), SSP 0 (exponential).").unwrap();
+        let a2 = table_a2_curves(options);
+        writeln!(s, "$ SFR constant 1; SVS, SVR and SSP the study's Table A2 curves (after Delp 1990), shared by every card:").unwrap();
+        for (id, name, c) in &a2 {
+            writeln!(s, "$   {id} {name}: force / strength against {}", c.x).unwrap();
+        }
+        writeln!(s, "$ (Table A2's caption calls the abscissae strain; its numbers are stretch ratios, zero active force").unwrap();
+        writeln!(s, "$ below 0.4 and the peak at 1.0, which is what SVS and SSP take). SSM and CER apply only when SSP = 0.").unwrap();
         writeln!(s, "$ ALM = -(activation curve id): the curve above.").unwrap();
+        for (id, name, c) in &a2 {
+            let pts: Vec<(f64, f64)> = c.points.iter().map(|p| (p[0], p[1])).collect();
+            curve(&mut s, *id, &format!("TableA2_{name}"), "$#                a1                  o1", &pts);
+        }
+        let [svs, svr, ssp] = [a2[0].0, a2[1].0, a2[2].0].map(|id| -(id as f64));
         for m in ms {
             let pis_pa = m.strength_n / (m.pcsa_cm2 * 1e-4);
             writeln!(s, "*MAT_MUSCLE_TITLE\n{}_{}", m.name, m.side).unwrap();
-            writeln!(s, "$ PCSA {} {ll}^2, Table A1 strength {} {lf}", u.length(u.length(m.pcsa_cm2 * 1e-4)) /* an area converts as length squared */, u.force(m.strength_n)).unwrap();
+            // An area converts as a length squared.
+            writeln!(s, "$ PCSA {} {ll}^2, Table A1 strength {} {lf}", fixed(u.length(u.length(m.pcsa_cm2 * 1e-4)), 14).trim(), fixed(u.force(m.strength_n), 14).trim()).unwrap();
             writeln!(s, "$#     mid        ro       sno       srm       pis       ssm       cer       dmp").unwrap();
             writeln!(
                 s,
@@ -501,7 +532,7 @@ pub fn to_lsdyna(ms: &[FeMuscle], options: &Options) -> String {
             )
             .unwrap();
             writeln!(s, "$#     alm       sfr       svs       svr       ssp").unwrap();
-            writeln!(s, "{}{}{}{}{}", f10(-(m.curve_id as f64)), f10(1.0), f10(1.0), f10(1.0), f10(0.0)).unwrap();
+            writeln!(s, "{}{}{}{}{}", f10(-(m.curve_id as f64)), f10(1.0), f10(svs), f10(svr), f10(ssp)).unwrap();
         }
     }
     if let Some(map) = &options.id_map {
