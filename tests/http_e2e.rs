@@ -30,8 +30,7 @@ fn by_subject(id: i64) -> Value {
     req
 }
 
-/// Works before the engine lands: storage survives a restart, and tuning/prediction
-/// answer problems (never 5xx) while the engine is missing, real results after.
+/// Storage survives a restart: the subject, its sessions and the profile tuned before it.
 #[test]
 fn stored_data_survives_a_restart_over_real_http() {
     let dir = temp_dir("e2e");
@@ -41,7 +40,7 @@ fn stored_data_survives_a_restart_over_real_http() {
     assert_eq!(http(addr, "GET", "/healthz", None, None).status, 200);
     let (id, sessions) = create_subject_with_two_sessions(addr);
     let tune = http(addr, "POST", &format!("/v1/subjects/{id}/strength-tuning"), Some(WRITE), None);
-    assert!(tune.status == 201 || tune.status == 422, "{}", tune.text);
+    assert_eq!(tune.status, 201, "{}", tune.text);
     let before_subject = http(addr, "GET", &format!("/v1/subjects/{id}"), Some(READ), None).body;
     let before_sessions = http(addr, "GET", &format!("/v1/subjects/{id}/sessions"), Some(READ), None).body;
     let before_profiles = http(addr, "GET", &format!("/v1/subjects/{id}/strength-profiles"), Some(READ), None).body;

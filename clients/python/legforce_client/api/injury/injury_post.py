@@ -1,0 +1,229 @@
+from http import HTTPStatus
+from typing import Any
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.injury_risk_request import InjuryRiskRequest
+from ...models.injury_risk_response import InjuryRiskResponse
+from ...models.problem import Problem
+from ...types import Response
+
+
+def _get_kwargs(
+    *,
+    body: InjuryRiskRequest,
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/v1/injury-risk",
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> InjuryRiskResponse | Problem | None:
+    if response.status_code == 200:
+        response_200 = InjuryRiskResponse.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 400:
+        response_400 = Problem.from_dict(response.json())
+
+        return response_400
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+        return response_413
+
+    if response.status_code == 415:
+        response_415 = Problem.from_dict(response.json())
+
+        return response_415
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
+    if response.status_code == 503:
+        response_503 = Problem.from_dict(response.json())
+
+        return response_503
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[InjuryRiskResponse | Problem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient,
+    body: InjuryRiskRequest,
+) -> Response[InjuryRiskResponse | Problem]:
+    """Injury risk of the knee
+
+     Injury risk of the knee, hip and femoral shaft from peak forces and moments.
+
+    The study's curves (section 5.2.2): knee equation 5-1, hip equation 5-2, femur
+    equation 5-3, read for a population (default: midsize male, LX FE model posture).
+    Stores nothing. Same as `legforce injury-risk`.
+
+    Args:
+        body (InjuryRiskRequest): Injury risk for FE cases (`legforce injury-risk`, `POST
+            /v1/injury-risk`).
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[InjuryRiskResponse | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        body=body,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    *,
+    client: AuthenticatedClient,
+    body: InjuryRiskRequest,
+) -> InjuryRiskResponse | Problem | None:
+    """Injury risk of the knee
+
+     Injury risk of the knee, hip and femoral shaft from peak forces and moments.
+
+    The study's curves (section 5.2.2): knee equation 5-1, hip equation 5-2, femur
+    equation 5-3, read for a population (default: midsize male, LX FE model posture).
+    Stores nothing. Same as `legforce injury-risk`.
+
+    Args:
+        body (InjuryRiskRequest): Injury risk for FE cases (`legforce injury-risk`, `POST
+            /v1/injury-risk`).
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        InjuryRiskResponse | Problem
+    """
+
+    return sync_detailed(
+        client=client,
+        body=body,
+    ).parsed
+
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient,
+    body: InjuryRiskRequest,
+) -> Response[InjuryRiskResponse | Problem]:
+    """Injury risk of the knee
+
+     Injury risk of the knee, hip and femoral shaft from peak forces and moments.
+
+    The study's curves (section 5.2.2): knee equation 5-1, hip equation 5-2, femur
+    equation 5-3, read for a population (default: midsize male, LX FE model posture).
+    Stores nothing. Same as `legforce injury-risk`.
+
+    Args:
+        body (InjuryRiskRequest): Injury risk for FE cases (`legforce injury-risk`, `POST
+            /v1/injury-risk`).
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[InjuryRiskResponse | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        body=body,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient,
+    body: InjuryRiskRequest,
+) -> InjuryRiskResponse | Problem | None:
+    """Injury risk of the knee
+
+     Injury risk of the knee, hip and femoral shaft from peak forces and moments.
+
+    The study's curves (section 5.2.2): knee equation 5-1, hip equation 5-2, femur
+    equation 5-3, read for a population (default: midsize male, LX FE model posture).
+    Stores nothing. Same as `legforce injury-risk`.
+
+    Args:
+        body (InjuryRiskRequest): Injury risk for FE cases (`legforce injury-risk`, `POST
+            /v1/injury-risk`).
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        InjuryRiskResponse | Problem
+    """
+
+    return (
+        await asyncio_detailed(
+            client=client,
+            body=body,
+        )
+    ).parsed
