@@ -5,14 +5,15 @@
 //! 2. SOCP: with `cap = beta* (1 + level_rel_tol) + level_abs_tol`,
 //!    `min t  s.t.  ||a||_2 <= t,  A a = b,  lower <= a <= min(upper, cap)`.
 //!    Strictly convex in `a`, so the activations are unique and continuous in `d`;
-//!    the reported maximum lies in `[beta*, cap]`.
+//!    the reported maximum lies in `[beta*, cap]`. Solved first by the certified dual
+//!    Newton path (`dual.rs`), by Clarabel when that path cannot certify its answer.
 
 use super::conic::{ConicModel, Outcome, RowTag, StageOutcome};
 use super::polish::polish_point;
 use super::problem::RecruitmentProblem;
 use super::scaling::Scaled;
 use super::settings::RecruitSettings;
-use super::solution::{RecruitStatus, Run};
+use super::solution::{RecruitStatus, Run, StageInfo};
 
 /// Groups held at a level: each member is capped, `a_i <= cap_g`. (Caps rather than
 /// shared-variable equalities: a borderline member wrongly put in a group then only
@@ -176,6 +177,18 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
     let beta = lp.x[n].max(0.0);
     let c = cap(beta, settings);
     let ub: Vec<f64> = sc.upper.iter().map(|&u| u.min(c)).collect();
+    if settings.dual_fast_path {
+        let start = std::time::Instant::now();
+        let answer = super::dual::min_norm(sc, &ub, model.contact_values(&lp).as_deref());
+        let time_us = start.elapsed().as_micros() as u64;
+        match answer {
+            Ok(cert) => {
+                stages.push(StageInfo { name: "min-norm-dual".into(), status: "Certified".into(), iterations: cert.newton_steps, time_us });
+                return Run { activations: Some(cert.activations), contacts: Some(cert.contacts), status: RecruitStatus::Solved, stages, levels: vec![beta], polished: true, fallback: None, level_groups: vec![] };
+            }
+            Err(why) => stages.push(StageInfo { name: "min-norm-dual".into(), status: format!("NotCertified: {why}; Clarabel solves the stage"), iterations: 0, time_us }),
+        }
+    }
     if let Some((a, y)) = fast_min_norm(sc, beta, &ub, settings, &mut stages) {
         return Run { activations: Some(a), contacts: Some(y), status: RecruitStatus::Solved, stages, levels: vec![beta], polished: true, fallback: None, level_groups: vec![] };
     }

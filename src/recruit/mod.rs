@@ -11,6 +11,7 @@
 //! [`ProblemError`]; everything else is a [`RecruitStatus`] in the [`Recruitment`].
 
 mod conic;
+mod dual;
 mod lexicographic;
 mod minmax;
 mod polish;

@@ -20,7 +20,7 @@ use super::scaling::Scaled;
 use nalgebra::{DMatrix, DVector};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Held {
+pub(crate) enum Held {
     Free,
     Fixed,
     Lower,
@@ -46,9 +46,9 @@ fn active_set(model: &ConicModel, out: &StageOutcome, n: usize) -> (Vec<Held>, V
 }
 
 /// What one KKT solve says about an active set.
-enum Verdict {
-    /// KKT point found.
-    Optimal(Vec<f64>),
+pub(crate) enum Verdict {
+    /// KKT point found: the activations and the equalities' multipliers (`a_F = A_F' lambda`).
+    Optimal(Vec<f64>, DVector<f64>),
     /// The held activations leave the equalities unsolvable: free one.
     Inconsistent,
     /// Free muscle `i` leaves its bounds: hold it at the violated one.
@@ -93,39 +93,54 @@ pub(crate) fn polish_point(sc: &Scaled, ub: &[f64], model: &ConicModel, out: &St
             }
         }
     }
-    let rows = sc.a.nrows();
-    let gf = DMatrix::from_fn(rows, pressed.len(), |r, c| sc.g[(r, pressed[c])]);
-    let reduced = if pressed.is_empty() {
-        sc.clone()
-    } else {
-        // an orthonormal basis of the complement of G_F's range: the left singular
-        // vectors with zero singular value, G_F padded with zero columns so that U is
-        // square (as scaling.rs projects out the supports)
-        let mut square = DMatrix::<f64>::zeros(rows, rows.max(pressed.len()));
-        square.columns_mut(0, pressed.len()).copy_from(&gf);
-        let (u, sig, _) = svd_parts(&square);
-        let basis: Vec<usize> = (0..rows).filter(|&k| sig[k] == 0.0).collect();
-        let ub_t = DMatrix::from_fn(basis.len(), rows, |i, r| u[(r, basis[i])]);
-        Scaled { a: &ub_t * &sc.a, b: &ub_t * &sc.b, ..sc.clone() }
-    };
+    let (reduced, _) = project_out(sc, &pressed);
     let a = polish(&reduced, ub, model, out, p)?;
-    let mut y = vec![0.0; nc];
-    if !pressed.is_empty() {
-        let resid = &sc.b - &sc.a * DVector::from_column_slice(&a);
-        let svd = gf.clone().svd(true, true);
-        let yf = svd.solve(&resid, 1e-13).ok()?;
-        let scale = 1.0 + resid.amax();
-        if (&gf * &yf - &resid).amax() > 1e-10 * scale {
-            return None;
-        }
-        for (c, &col) in pressed.iter().enumerate() {
-            if yf[c] < -1e-9 * scale {
-                return None;
-            }
-            y[col] = yf[c].max(0.0);
-        }
-    }
+    let y = pressed_forces(sc, &pressed, &a).ok()?;
     Some((a, y))
+}
+
+/// `sc` with the contact columns `pressed` (free reactions) projected out of the
+/// equalities, and the projection `P` (rows of the reduced system = `P` x rows of `sc`):
+/// an orthonormal basis of the complement of their range, the left singular vectors with
+/// zero singular value of the columns padded with zeros to a square (as scaling.rs
+/// projects out the supports).
+pub(crate) fn project_out(sc: &Scaled, pressed: &[usize]) -> (Scaled, Option<DMatrix<f64>>) {
+    if pressed.is_empty() {
+        return (sc.clone(), None);
+    }
+    let rows = sc.a.nrows();
+    let mut square = DMatrix::<f64>::zeros(rows, rows.max(pressed.len()));
+    for (c, &col) in pressed.iter().enumerate() {
+        square.column_mut(c).copy_from(&sc.g.column(col));
+    }
+    let (u, sig, _) = svd_parts(&square);
+    let basis: Vec<usize> = (0..rows).filter(|&k| sig[k] == 0.0).collect();
+    let ub_t = DMatrix::from_fn(basis.len(), rows, |i, r| u[(r, basis[i])]);
+    (Scaled { a: &ub_t * &sc.a, b: &ub_t * &sc.b, ..sc.clone() }, Some(ub_t))
+}
+
+/// The pressed contacts' forces that balance what the activations `a` leave of `b`
+/// (all contact variables, zero for the others). `Err(k)`: contact column `k` would have
+/// to pull; `Err(usize::MAX)`: the pressed columns cannot balance the rest.
+pub(crate) fn pressed_forces(sc: &Scaled, pressed: &[usize], a: &[f64]) -> Result<Vec<f64>, usize> {
+    let mut y = vec![0.0; sc.n_contact()];
+    if pressed.is_empty() {
+        return Ok(y);
+    }
+    let gf = DMatrix::from_fn(sc.a.nrows(), pressed.len(), |r, c| sc.g[(r, pressed[c])]);
+    let resid = &sc.b - &sc.a * DVector::from_column_slice(a);
+    let yf = gf.clone().svd(true, true).solve(&resid, 1e-13).map_err(|_| usize::MAX)?;
+    let scale = 1.0 + resid.amax();
+    if (&gf * &yf - &resid).amax() > 1e-10 * scale {
+        return Err(usize::MAX);
+    }
+    for (c, &col) in pressed.iter().enumerate() {
+        if yf[c] < -1e-9 * scale {
+            return Err(col);
+        }
+        y[col] = yf[c].max(0.0);
+    }
+    Ok(y)
 }
 
 /// Polish the answer `out` of `model` (activation variables `0..n`) for power `p`.
@@ -141,7 +156,7 @@ pub(crate) fn polish(sc: &Scaled, ub: &[f64], model: &ConicModel, out: &StageOut
         }
         tried.push(held.clone());
         match polish_with(sc, ub, a_ipm, &held, p) {
-            Verdict::Optimal(a) => {
+            Verdict::Optimal(a, _) => {
                 let scale_a = 1.0 + a_ipm.iter().cloned().fold(0.0, f64::max);
                 if a.iter().zip(a_ipm).any(|(x, y)| (x - y).abs() > 1e-3 * scale_a) {
                     return None;
@@ -165,8 +180,11 @@ pub(crate) fn polish(sc: &Scaled, ub: &[f64], model: &ConicModel, out: &StageOut
     None
 }
 
-/// Solve the KKT system for one active set; `None` if it fails the checks.
-fn polish_with(sc: &Scaled, ub: &[f64], a_ipm: &[f64], held: &[Held], p: u32) -> Verdict {
+/// Solve the KKT system for one active set and check it: the equalities to 1e-11 of the
+/// right-hand side, the free activations within their bounds (1e-10), the held ones'
+/// multipliers of the right sign (1e-7 of the largest gradient). `a_ipm` seeds only the
+/// free values of p = 3's Newton and the scale of the bound check.
+pub(crate) fn polish_with(sc: &Scaled, ub: &[f64], a_ipm: &[f64], held: &[Held], p: u32) -> Verdict {
     let n = sc.n;
     let mut a: Vec<f64> = (0..n)
         .map(|i| match held[i] {
@@ -290,5 +308,5 @@ fn polish_with(sc: &Scaled, ub: &[f64], a_ipm: &[f64], held: &[Held], p: u32) ->
     for i in 0..n {
         a[i] = a[i].clamp(sc.lower[i], ub[i]);
     }
-    Verdict::Optimal(a)
+    Verdict::Optimal(a, lambda)
 }

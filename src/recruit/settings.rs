@@ -38,6 +38,10 @@ pub struct RecruitSettings {
     /// (on a slab `guess_level_rel_tol` thick for min/max), polished exactly; the
     /// full-accuracy solve runs only if polishing fails (bool).
     pub fast_polish: bool,
+    /// Certified fast path of the min/max criterion's min-norm stage: semismooth Newton
+    /// on its dual, accepted only with a KKT certificate (`dual.rs`); Clarabel solves the
+    /// stage when it is off or cannot certify (bool).
+    pub dual_fast_path: bool,
     /// Gap and feasibility tolerance of the guess (dimensionless).
     pub guess_tol: f64,
     /// Relative thickness of the level slab for the min/max guess (dimensionless);
@@ -77,6 +81,7 @@ impl Default for RecruitSettings {
             verify_rel_tol: 1e-6,
             lex_floor_rel: 1e-4,
             fast_polish: false,
+            dual_fast_path: true,
             guess_tol: 1e-7,
             guess_level_rel_tol: 1e-5,
             max_residual_rel: 1e-6,
