@@ -11,6 +11,7 @@
 //! [`ProblemError`]; everything else is a [`RecruitStatus`] in the [`Recruitment`].
 
 mod conic;
+mod emg;
 mod lexicographic;
 mod minmax;
 mod polish;
@@ -20,6 +21,7 @@ mod scaling;
 mod settings;
 mod solution;
 
+pub use emg::{relax_lower_bounds, track, BoundRelaxation, Tracking, RELAX_TOL};
 pub use problem::{Contact, Criterion, ProblemError, RecruitmentProblem};
 pub use settings::RecruitSettings;
 pub use solution::{RecruitStatus, Recruitment, StageInfo};

@@ -5,6 +5,8 @@
 use crate::geometry::statics::{generalized_forces, joint_reactions, JointReactions, Load};
 use crate::geometry::{forward_kinematics, muscles::muscle_geometry_at_current_pose, LegPosture, Workspace};
 use crate::model::{Model, Side, LEG_COORDINATES, N_COORD};
+use super::request::EmgUse;
+use super::response::{EmgBoundRelaxed, EmgChannelUse, EmgLeg, EmgTrack};
 use crate::recruit::{self, Contact, Criterion, RecruitSettings, RecruitStatus, Recruitment, RecruitmentProblem};
 use nalgebra::{DMatrix, DVector, Isometry3, Vector3};
 
@@ -29,7 +31,25 @@ pub struct LegCase {
     /// Activation bounds per muscle (Table A1 order); None = [0, inf).
     pub lower: Option<Vec<f64>>,
     pub upper: Option<Vec<f64>>,
+    /// Measured activations (EMG) and how they enter the recruitment.
+    pub emg: Option<LegEmg>,
 }
+
+/// Measured activations of one leg, per study channel, and their use.
+#[derive(Clone, Debug)]
+pub struct LegEmg {
+    pub mode: EmgUse,
+    /// Channel name, measured activation (fraction of the channel's maximum, 0 to 1),
+    /// the channel's muscles (indices in Table A1 order), in the request's order.
+    pub channels: Vec<(String, f64, Vec<usize>)>,
+}
+
+/// `"track"`: the tracked answer may raise the min/max level by at most this factor.
+/// A judgment, not fitted to any result: with a cap of exactly the level the muscles
+/// at the level have (generically) no freedom left and tracking could move only the
+/// others; 5 % lets every muscle move towards its measurement while the criterion the
+/// study uses gives up at most 5 % of its optimum, which the response states.
+pub const TRACK_SLACK: f64 = 1.05;
 
 /// Where a footplate's free Cartesian reactions act.
 #[derive(Clone, Debug)]
@@ -105,6 +125,8 @@ pub struct LegSolution {
     pub moment_arms: DMatrix<f64>,
     /// Time spent in geometry (kinematics, lengths, moment arms, loads), microseconds.
     pub geometry_us: u64,
+    /// What the measured activations did, when the leg had any.
+    pub emg: Option<EmgLeg>,
 }
 
 #[derive(Clone, Debug)]
@@ -160,7 +182,6 @@ fn solve_leg(model: &Model, case: &LoadCase, leg: &LegCase, ws: &mut Workspace, 
     let lengths = geometry.lengths.to_vec();
     let moment_arms = geometry.moment_arms.clone();
     let geometry_us = t0.elapsed().as_micros() as u64;
-    let n = lengths.len();
     let c = moment_arms.transpose();
     let d = DVector::from_iterator(N_COORD, q_ext.iter().map(|q| -q));
     let n_plate = if leg.plate.is_some() { 3 } else { 0 };
@@ -207,8 +228,18 @@ fn solve_leg(model: &Model, case: &LoadCase, leg: &LegCase, ws: &mut Workspace, 
         .with_contacts(contacts)
         .with_bounds(leg.lower.clone().map(DVector::from_vec), leg.upper.clone().map(DVector::from_vec))
         .with_names(model.muscle_names.clone(), LEG_COORDINATES.iter().map(|c| c.to_string()).collect());
-    let side = leg.side.name();
-    let r = match solved.iter().find(|(p, _)| same_problem(p, &problem)) {
+    let (r, emg) = match &leg.emg {
+        Some(e) => {
+            let (r, report) = solve_with_emg(model, &problem, e, settings).map_err(|e| SolveError::Problem(e.to_string()))?;
+            (r, Some(report))
+        }
+        None => (solve_cached(&problem, settings, solved)?, None),
+    };
+    finish_leg(model, case, leg, ws, r, emg, seat_at, c, lengths, moment_arms, geometry_us)
+}
+
+fn solve_cached(problem: &RecruitmentProblem, settings: &RecruitSettings, solved: &mut Vec<(RecruitmentProblem, Recruitment)>) -> Result<Recruitment, SolveError> {
+    Ok(match solved.iter().find(|(p, _)| same_problem(p, problem)) {
         Some((_, r)) => {
             // Reported as no work done: the time and iterations were spent on the first leg.
             let mut r = r.clone();
@@ -218,11 +249,29 @@ fn solve_leg(model: &Model, case: &LoadCase, leg: &LegCase, ws: &mut Workspace, 
             r
         }
         None => {
-            let r = recruit::solve(&problem, settings).map_err(|e| SolveError::Problem(e.to_string()))?;
-            solved.push((problem, r.clone()));
+            let r = recruit::solve(problem, settings).map_err(|e| SolveError::Problem(e.to_string()))?;
+            solved.push((problem.clone(), r.clone()));
             r
         }
-    };
+    })
+}
+
+#[allow(clippy::too_many_arguments)]
+fn finish_leg(
+    model: &Model,
+    case: &LoadCase,
+    leg: &LegCase,
+    ws: &mut Workspace,
+    r: Recruitment,
+    emg: Option<EmgLeg>,
+    seat_at: Option<(crate::model::BodyId, Vector3<f64>)>,
+    c: DMatrix<f64>,
+    lengths: Vec<f64>,
+    moment_arms: DMatrix<f64>,
+    geometry_us: u64,
+) -> Result<LegSolution, SolveError> {
+    let side = leg.side.name();
+    let n = lengths.len();
     match &r.status {
         RecruitStatus::Solved => {}
         RecruitStatus::Infeasible { reason } => return Err(SolveError::Infeasible { side, reason: reason.clone() }),
@@ -251,5 +300,127 @@ fn solve_leg(model: &Model, case: &LoadCase, leg: &LegCase, ws: &mut Workspace, 
         loads.push(Load { body: p.body, point_m: p.point_m, force_n: Vector3::new(0.0, 0.0, v[0]), moment_nm: Vector3::zeros() });
     }
     let (reactions, muscle_reactions) = joint_reactions(model, ws, leg.side, &leg.posture, &loads, case.gravity, &forces);
-    Ok(LegSolution { side: leg.side, posture: leg.posture, strengths: leg.strengths.clone(), recruitment: r, muscle_moments, supports, plate, seat, reactions, muscle_reactions, lengths, moment_arms, geometry_us })
+    Ok(LegSolution { side: leg.side, posture: leg.posture, strengths: leg.strengths.clone(), recruitment: r, muscle_moments, supports, plate, seat, reactions, muscle_reactions, lengths, moment_arms, geometry_us, emg })
+}
+
+/// Alignment of a channel's pull with what the leg's muscles must produce: the
+/// cosine between `P sum_i N_i r_i` (the moments of the channel's muscles at
+/// full strength, `r_i` their moment-arm columns) and `P d` (the demand), with
+/// `P` the projection off the supports' columns (what free supports carry is no
+/// muscle's demand). 0 when either vanishes.
+///
+/// The rule of `"antagonist_lower_bounds"`: a channel's muscles oppose the demand
+/// when the alignment is negative. Why this sign: from rest, a little force in
+/// the channel's muscles changes the unmet demand `||P (d - C f)||^2` at the rate
+/// `-2 N_i r_i . P d`; a negative alignment means their pull moves the muscle
+/// moments away from the demand, so every newton of theirs must be overcome by
+/// the others: co-contraction that min/max never chooses.
+pub fn demand_alignment(problem: &RecruitmentProblem, muscles: &[usize]) -> f64 {
+    let project = |v: &DVector<f64>| -> DVector<f64> {
+        if problem.supports.ncols() == 0 {
+            return v.clone();
+        }
+        let svd = problem.supports.clone().svd(true, true);
+        let smax = svd.singular_values.iter().cloned().fold(0.0, f64::max);
+        match svd.solve(v, smax * 1e-12 * (N_COORD as f64)) {
+            Ok(x) => v - &problem.supports * x,
+            Err(_) => v.clone(),
+        }
+    };
+    let mut pull = DVector::zeros(problem.n_dof());
+    for &i in muscles {
+        pull += problem.moment_arms.column(i) * problem.strengths[i];
+    }
+    let (pd, pp) = (project(&problem.demand), project(&pull));
+    let (a, b) = (pd.norm(), pp.norm());
+    if a <= 1e-12 * problem.demand.norm().max(f64::MIN_POSITIVE) || b == 0.0 || a == 0.0 {
+        return 0.0;
+    }
+    pp.dot(&pd) / (a * b)
+}
+
+/// One leg's recruitment with its measured activations: bounds (relaxed by least
+/// total violation when they leave no solution within strength) or tracking.
+fn solve_with_emg(model: &Model, problem: &RecruitmentProblem, emg: &LegEmg, settings: &RecruitSettings) -> Result<(Recruitment, EmgLeg), recruit::ProblemError> {
+    let n = problem.n_muscles();
+    let mut channels: Vec<EmgChannelUse> = emg
+        .channels
+        .iter()
+        .map(|(name, value, muscles)| {
+            let alignment = demand_alignment(problem, muscles);
+            let applied = match emg.mode {
+                EmgUse::AntagonistLowerBounds => alignment < 0.0,
+                EmgUse::LowerBounds | EmgUse::Track => true,
+            };
+            EmgChannelUse {
+                channel: name.clone(),
+                measured: *value,
+                muscles: muscles.iter().map(|&i| model.muscle_names[i].clone()).collect(),
+                demand_alignment: alignment + 0.0,
+                opposes_demand: alignment < 0.0,
+                applied,
+            }
+        })
+        .collect();
+    let mut report = EmgLeg { channels: Vec::new(), relaxed: Vec::new(), total_relaxation: 0.0, level_without_emg: None, relaxation_cap: None, track: None };
+    match emg.mode {
+        EmgUse::Track => {
+            // A muscle behind two channels (MG and LG: one Gastrocnemius) tracks their mean.
+            let mut sum = vec![(0.0, 0usize); n];
+            for ((_, value, muscles), ch) in emg.channels.iter().zip(&channels) {
+                if ch.applied {
+                    for &i in muscles {
+                        sum[i].0 += value;
+                        sum[i].1 += 1;
+                    }
+                }
+            }
+            let targets: Vec<(usize, f64)> = (0..n).filter(|&i| sum[i].1 > 0).map(|i| (i, sum[i].0 / sum[i].1 as f64)).collect();
+            let (r, t) = recruit::track(problem, &targets, TRACK_SLACK, settings)?;
+            if let Some(t) = t {
+                report.track = Some(EmgTrack { level_minmax: t.level, slack: TRACK_SLACK, cap: t.cap, distance: t.distance });
+            }
+            report.channels = std::mem::take(&mut channels);
+            Ok((r, report))
+        }
+        EmgUse::AntagonistLowerBounds | EmgUse::LowerBounds => {
+            // A muscle behind two channels is bounded by the larger measurement.
+            let mut measured = DVector::zeros(n);
+            for ((_, value, muscles), ch) in emg.channels.iter().zip(&channels) {
+                if ch.applied {
+                    for &i in muscles {
+                        measured[i] = f64::max(measured[i], *value);
+                    }
+                }
+            }
+            report.channels = std::mem::take(&mut channels);
+            if measured.iter().all(|&m| m == 0.0) {
+                return Ok((recruit::solve(problem, settings)?, report));
+            }
+            let relaxation = match recruit::relax_lower_bounds(problem, &measured, settings)? {
+                Ok(rx) => rx,
+                // the problem has no solution even without the measured bounds: solving it says why
+                Err(_) => return Ok((recruit::solve(problem, settings)?, report)),
+            };
+            let bounded = problem.clone().with_bounds(Some(relaxation.lower.clone()), problem.upper.clone());
+            let mut r = recruit::solve(&bounded, settings)?;
+            let mut stages = relaxation.stages.clone();
+            stages.append(&mut r.stages);
+            r.stages = stages;
+            for i in 0..n {
+                if relaxation.relaxed_by[i] >= recruit::RELAX_TOL {
+                    report.relaxed.push(EmgBoundRelaxed {
+                        muscle: model.muscle_names[i].clone(),
+                        requested_lower: measured[i].max(problem.lower_bound(i)),
+                        applied_lower: relaxation.lower[i],
+                        relaxed_by: relaxation.relaxed_by[i],
+                    });
+                }
+            }
+            report.total_relaxation = relaxation.total();
+            report.level_without_emg = Some(relaxation.level_without);
+            report.relaxation_cap = Some(relaxation.cap);
+            Ok((r, report))
+        }
+    }
 }

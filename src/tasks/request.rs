@@ -11,7 +11,7 @@
 //! names; angles are degrees with the sign convention the posture names.
 
 use super::conventions::{self, Pedal, SeedPosture, SEATBACK_DEG};
-use super::loadcase::{LegCase, LoadCase, PlateSupport, SeatContact};
+use super::loadcase::{LegCase, LegEmg, LoadCase, PlateSupport, SeatContact};
 use crate::geometry::statics::Load;
 use crate::geometry::LegPosture;
 use crate::input::{check_range, join, nested, nested_message, FieldError};
@@ -541,6 +541,81 @@ impl Bounds {
     }
 }
 
+/// How measured activations (`emg`) enter the recruitment (docs/recruitment.md):
+/// `antagonist_lower_bounds`: the channels whose muscles oppose the leg's demand
+/// (negative alignment of their moments with it) bound their muscles' activations
+/// from below; `lower_bounds`: every channel given does; `track`: a second-order
+/// cone stage after min/max draws the given channels' muscles towards their
+/// measurements (least Euclidean distance) in equilibrium, the min/max level
+/// allowed to rise by at most 5 % (min/max criterion only). Bounds that leave no
+/// solution within strength are lowered by the least total amount, and the
+/// response says which and by how much.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum EmgUse {
+    AntagonistLowerBounds,
+    LowerBounds,
+    Track,
+}
+
+/// Measured activations: 0 to 1 (a fraction of the channel's maximum).
+pub const EMG_ACTIVATION: (f64, f64) = (0.0, 1.0);
+
+fn unknown_channel(field: &str) -> FieldError {
+    FieldError::new(field, format!("unknown EMG channel (expected one of {})", super::channels::CHANNELS.join(", ")))
+}
+
+fn emg_schema() -> ObjectBuilder {
+    let value = ObjectBuilder::new().schema_type(SchemaType::Type(Type::Number)).format(Some(SchemaFormat::KnownFormat(KnownFormat::Double))).minimum(Some(0.0)).maximum(Some(1.0));
+    let names = ObjectBuilder::new().schema_type(SchemaType::Type(Type::String)).enum_values(Some(super::channels::CHANNELS));
+    ObjectBuilder::new()
+        .schema_type(SchemaType::from_iter([Type::Object, Type::Null]))
+        .description(Some("Per study EMG channel: the measured activation, a fraction of the channel's maximum, 0 to 1."))
+        .property_names(Some(names))
+        .additional_properties(Some(RefOr::T(Schema::Object(value.build()))))
+        .min_properties(Some(1))
+}
+
+/// The EMG fields' rules (listed on [`PredictionRequest`]).
+fn validate_emg(c: &Common<'_>) -> Result<(), FieldError> {
+    if let Some(emg) = c.emg {
+        if emg.is_empty() {
+            return Err(FieldError::new("emg", "must name at least one channel"));
+        }
+        for (name, &x) in emg {
+            let field = format!("emg.{name}");
+            if super::channels::channel_muscles(name).is_none() {
+                return Err(unknown_channel(&field));
+            }
+            check_range(&field, x, EMG_ACTIVATION, "")?;
+        }
+    }
+    match (c.session_id, c.trial) {
+        (Some(id), _) if id < 1 => return Err(FieldError::new("session_id", "must be a positive integer")),
+        (Some(_), None) => return Err(FieldError::new("trial", "is required with session_id (the session's trial whose EMG is used)")),
+        (None, Some(_)) => return Err(FieldError::new("trial", "is only meaningful with session_id")),
+        (Some(_), Some(_)) => {
+            if c.subject_id.is_none() {
+                return Err(FieldError::new("session_id", "needs subject_id (the session's subject)"));
+            }
+            if c.emg.is_some() {
+                return Err(FieldError::new("emg", "give either emg inline, or session_id with trial"));
+            }
+        }
+        (None, None) => {}
+    }
+    let has_emg = c.emg.is_some() || c.session_id.is_some();
+    match (has_emg, c.emg_use) {
+        (true, None) => return Err(FieldError::new("emg_use", "is required with emg (antagonist_lower_bounds, lower_bounds or track)")),
+        (false, Some(_)) => return Err(FieldError::new("emg_use", "needs emg (or session_id with trial)")),
+        _ => {}
+    }
+    if c.emg_use == Some(EmgUse::Track) && c.criterion != CriterionName::Minmax {
+        return Err(FieldError::new("emg_use", "track follows the min/max level; it needs \"criterion\": \"minmax\""));
+    }
+    Ok(())
+}
+
 /// A body of a leg that a load can act on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
 #[serde(rename_all = "lowercase")]
@@ -716,6 +791,23 @@ pub struct TaskRequest {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(minimum = 0.1, maximum = 1.0)]
     pub seat_point_fraction: Option<f64>,
+    /// Measured activation per study EMG channel (MG, LG, SOL, TA, RF, VL, VM, AL,
+    /// BFLH, BFSH, GMED, GMAX), as a fraction of the channel's maximum, 0 to 1 (as
+    /// sessions store them). Applies to every leg solved; `emg_use` says how.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(schema_with = emg_schema)]
+    pub emg: Option<BTreeMap<String, f64>>,
+    /// With `emg` (or `session_id`): how the measurements enter the recruitment.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub emg_use: Option<EmgUse>,
+    /// Service only, with `subject_id` and `trial`: a stored session of that subject
+    /// whose EMG for `trial` stands in for `emg`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 1)]
+    pub session_id: Option<i64>,
+    /// With `session_id`: the session's trial (test name, e.g. one_foot_braking_max_120).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trial: Option<String>,
 }
 
 // The fields LoadCaseRequest shares with TaskRequest are repeated rather than
@@ -770,6 +862,23 @@ pub struct LoadCaseRequest {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(minimum = 0.1, maximum = 1.0)]
     pub seat_point_fraction: Option<f64>,
+    /// Measured activation per study EMG channel (MG, LG, SOL, TA, RF, VL, VM, AL,
+    /// BFLH, BFSH, GMED, GMAX), as a fraction of the channel's maximum, 0 to 1 (as
+    /// sessions store them). Applies to every leg solved; `emg_use` says how.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(schema_with = emg_schema)]
+    pub emg: Option<BTreeMap<String, f64>>,
+    /// With `emg` (or `session_id`): how the measurements enter the recruitment.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub emg_use: Option<EmgUse>,
+    /// Service only, with `subject_id` and `trial`: a stored session of that subject
+    /// whose EMG for `trial` stands in for `emg`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 1)]
+    pub session_id: Option<i64>,
+    /// With `session_id`: the session's trial (test name, e.g. one_foot_braking_max_120).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trial: Option<String>,
 }
 
 /// A prediction request: a task request (`task`, with `posture` and `pedal`) or a
@@ -820,6 +929,10 @@ pub struct Common<'a> {
     pub seat: Option<SeatModel>,
     pub seat_friction: Option<f64>,
     pub seat_point_fraction: Option<f64>,
+    pub emg: &'a Option<BTreeMap<String, f64>>,
+    pub emg_use: Option<EmgUse>,
+    pub session_id: Option<i64>,
+    pub trial: &'a Option<String>,
 }
 
 impl PredictionRequest {
@@ -837,6 +950,10 @@ impl PredictionRequest {
                 seat: t.seat,
                 seat_friction: t.seat_friction,
                 seat_point_fraction: t.seat_point_fraction,
+                emg: &t.emg,
+                emg_use: t.emg_use,
+                session_id: t.session_id,
+                trial: &t.trial,
             },
             PredictionRequest::LoadCase(l) => Common {
                 subject: &l.subject,
@@ -850,6 +967,10 @@ impl PredictionRequest {
                 seat: l.seat,
                 seat_friction: l.seat_friction,
                 seat_point_fraction: l.seat_point_fraction,
+                emg: &l.emg,
+                emg_use: l.emg_use,
+                session_id: l.session_id,
+                trial: &l.trial,
             },
         }
     }
@@ -862,6 +983,21 @@ impl PredictionRequest {
                 $r.strength = Some(strength);
                 $r.subject_id = None;
                 $r.profile = None;
+            }};
+        }
+        match self {
+            PredictionRequest::Task(t) => set!(t),
+            PredictionRequest::LoadCase(l) => set!(l),
+        }
+    }
+
+    /// Puts a stored session's EMG in place of `session_id` and `trial` (the service does this).
+    pub fn substitute_emg(&mut self, emg: BTreeMap<String, f64>) {
+        macro_rules! set {
+            ($r:expr) => {{
+                $r.emg = Some(emg);
+                $r.session_id = None;
+                $r.trial = None;
             }};
         }
         match self {
@@ -936,6 +1072,7 @@ impl PredictionRequest {
         if let Some(b) = c.bounds {
             b.validate("bounds")?;
         }
+        validate_emg(&c)?;
         if let Some(x) = c.seat_friction {
             check_range("seat_friction", x, SEAT_FRICTION, "")?;
         }
@@ -982,6 +1119,9 @@ impl PredictionRequest {
         if c.subject_id.is_some() {
             return Err(FieldError::new("subject_id", "names a stored subject, which only the service resolves (legforce serve); give subject and strength inline"));
         }
+        if c.session_id.is_some() {
+            return Err(FieldError::new("session_id", "names a stored session, which only the service resolves (legforce serve); give emg inline"));
+        }
         let model = match c.subject {
             Some(s) => base.scaled(&s.segments(), Some(s.mass_kg)).map_err(|e| FieldError::new("subject", FieldError::from(e).to_string()))?,
             None => base.clone(),
@@ -997,6 +1137,7 @@ impl PredictionRequest {
             strengths: strength.strengths(&model, side),
             lower: None,
             upper: None,
+            emg: None,
         };
         let (pelvis, legs) = match self {
             PredictionRequest::Task(t) => {
@@ -1056,6 +1197,21 @@ impl PredictionRequest {
         }
         if let Some(b) = c.bounds {
             b.apply(&model, &mut case, "bounds")?;
+        }
+        if let (Some(emg), Some(mode)) = (c.emg, c.emg_use) {
+            let mut channels = Vec::with_capacity(emg.len());
+            for (name, &value) in emg {
+                let field = format!("emg.{name}");
+                let muscles = super::channels::channel_muscles(name).ok_or_else(|| unknown_channel(&field))?;
+                let idx = muscles
+                    .iter()
+                    .map(|m| model.muscle_names.iter().position(|n| n == m).ok_or_else(|| FieldError::new(field.clone(), format!("the model has no muscle {m}"))))
+                    .collect::<Result<Vec<usize>, FieldError>>()?;
+                channels.push((name.clone(), value, idx));
+            }
+            for leg in &mut case.legs {
+                leg.emg = Some(LegEmg { mode, channels: channels.clone() });
+            }
         }
         Ok((model, case))
     }

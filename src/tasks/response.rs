@@ -3,7 +3,7 @@
 //! `[x, y, z]` in the world frame (X forward, Y up, Z to the right).
 
 use super::loadcase::{self, Solution};
-use super::request::{Anthropometry, CriterionName, ModelPosture, PredictionRequest, Task};
+use super::request::{Anthropometry, CriterionName, EmgUse, ModelPosture, PredictionRequest, Task};
 use crate::model::{Group, Model, SegmentLengths, Side};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -212,6 +212,98 @@ pub struct ProfileUsed {
     pub version: i64,
 }
 
+/// One EMG channel of a request and what it did on one leg.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct EmgChannelUse {
+    /// The study channel (MG, LG, SOL, TA, RF, VL, VM, AL, BFLH, BFSH, GMED, GMAX).
+    pub channel: String,
+    /// The measured activation, fraction of the channel's maximum (0 to 1).
+    pub measured: f64,
+    /// The model muscles (Table A1 names) the channel stands for: the map strength
+    /// tuning uses (MG and LG: Gastrocnemius; GMED, GMAX: their three parts).
+    pub muscles: Vec<String>,
+    /// Cosine between the moments of the channel's muscles at full strength and the
+    /// leg's demand, both off the supports' directions (-1 to 1): negative means
+    /// their pull opposes what the muscles must produce (docs/recruitment.md).
+    pub demand_alignment: f64,
+    /// demand_alignment < 0.
+    pub opposes_demand: bool,
+    /// Whether the measurement entered the recruitment: every channel with
+    /// "lower_bounds" and "track", the opposing ones with "antagonist_lower_bounds".
+    pub applied: bool,
+}
+
+/// A measured lower bound that had to be lowered for a solution within strength.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct EmgBoundRelaxed {
+    /// Table A1 name.
+    pub muscle: String,
+    /// The lower activation bound asked for (the measurement, or the request's own bound if higher).
+    pub requested_lower: f64,
+    /// The lower bound solved with: requested_lower - relaxed_by.
+    pub applied_lower: f64,
+    /// How much it was lowered, activation (> 0).
+    pub relaxed_by: f64,
+}
+
+/// The `"track"` stage.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct EmgTrack {
+    /// The min/max level without tracking, dimensionless.
+    pub level_minmax: f64,
+    /// The factor the tracked answer may raise the level by (1.05).
+    pub slack: f64,
+    /// The activation cap held: level_minmax x slack (plus 1e-7 relative, 1e-8 absolute).
+    pub cap: f64,
+    /// Euclidean distance between the tracked muscles' predicted and measured activations.
+    pub distance: f64,
+}
+
+/// What the measured activations did on one leg.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct EmgLeg {
+    /// Each channel given, its muscles, its role and whether it was applied.
+    pub channels: Vec<EmgChannelUse>,
+    /// The bounds lowered by 1e-6 or more (empty: every bound applied holds within
+    /// 1e-6 of its measurement; smaller lowerings are the solver's tolerances, e.g. a
+    /// bound of exactly 1 held at 1 - 1.1e-7 within strength).
+    pub relaxed: Vec<EmgBoundRelaxed>,
+    /// The sum of all lowerings, listed or not, activation (the least total violation).
+    pub total_relaxation: f64,
+    /// With bounds: the min/max level of the leg without the measured bounds.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub level_without_emg: Option<f64>,
+    /// With bounds: the level the bounds may not push the activations beyond,
+    /// max(1, level_without_emg); above it bounds are relaxed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub relaxation_cap: Option<f64>,
+    /// With "track": the tracking stage.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub track: Option<EmgTrack>,
+}
+
+/// The stored session whose EMG a prediction used.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct EmgSessionUsed {
+    pub subject_id: i64,
+    pub session_id: i64,
+    /// The session's trial (test name).
+    pub trial: String,
+    /// Channels whose stored value was below 0 (baseline noise, down to -0.01) and was used as 0.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub clamped_to_zero: Vec<String>,
+}
+
+/// The measured activations' use in a prediction.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct EmgUsed {
+    pub emg_use: EmgUse,
+    /// Present when the EMG came from a stored session.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub session: Option<EmgSessionUsed>,
+    pub legs: PerSide<EmgLeg>,
+}
+
 /// A prediction: the muscle forces of each leg solved, the joint loads, and how the solve went.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
 #[allow(non_snake_case)]
@@ -254,6 +346,9 @@ pub struct Prediction {
     /// Present when the request named `subject_id`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub profile_used: Option<ProfileUsed>,
+    /// Present when the request carried EMG (`emg`, or a stored session's trial).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub emg: Option<EmgUsed>,
 }
 
 impl Prediction {
@@ -279,6 +374,7 @@ impl Prediction {
             subject: req.common().subject.as_ref().map(|a: &Anthropometry| ScaledSubject { mass_kg: a.mass_kg, stature_cm: a.stature_cm, segment_lengths_m: a.segments() }),
             solver: SolverInfo { status: "Solved".into(), notes: Vec::new(), iterations: 0, solve_time_us: 0, geometry_time_us: 0, stages: Vec::new() },
             profile_used: None,
+            emg: req.common().emg_use.filter(|_| s.legs.iter().any(|l| l.emg.is_some())).map(|emg_use| EmgUsed { emg_use, session: None, legs: PerSide::default() }),
         };
         for leg in &s.legs {
             let side = leg.side;
@@ -306,6 +402,9 @@ impl Prediction {
             if let Some(seat) = &leg.seat {
                 let reaction = SeatReactions { normal_N: clean(seat.normal_n), tangential_N: seat.tangential_n.map(clean), point_femur_m: clean3(&seat.point_femur_m) };
                 p.seat_reactions_N.get_or_insert_with(PerSide::default).set(side, reaction);
+            }
+            if let (Some(e), Some(used)) = (&leg.emg, p.emg.as_mut()) {
+                used.legs.set(side, e.clone());
             }
             p.joint_reactions_N.set(side, JointForces::from(&leg.reactions));
             p.muscle_joint_forces_N.set(side, JointForces::from(&leg.muscle_reactions));

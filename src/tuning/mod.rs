@@ -244,6 +244,10 @@ pub fn braking_request(input: &TuningInput, c: &ConditionInput) -> PredictionReq
         seat: Some(input.seat),
         seat_friction: None,
         seat_point_fraction: None,
+        emg: None,
+        emg_use: None,
+        session_id: None,
+        trial: None,
     })
 }
 

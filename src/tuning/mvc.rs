@@ -141,7 +141,7 @@ pub fn load_case(model: &Model, ws: &mut Workspace, test: MvcTest, force_n: f64,
         pelvis: pelvis_pose(SEATBACK_DEG),
         gravity: true,
         criterion: Criterion::MinMax,
-        legs: vec![LegCase { side: Side::Right, posture: posture(), loads: vec![load], supports: supports(test), plate: None, seat: seat(test), strengths, lower: None, upper: None }],
+        legs: vec![LegCase { side: Side::Right, posture: posture(), loads: vec![load], supports: supports(test), plate: None, seat: seat(test), strengths, lower: None, upper: None, emg: None }],
     }
 }
 
