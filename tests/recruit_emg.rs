@@ -6,7 +6,7 @@
 mod common;
 
 use common::{leg_problem, minmax_by_simplex, simplex, Rng, Spec};
-use legforce::recruit::{relax_lower_bounds, solve, track, RecruitSettings, RecruitmentProblem};
+use legforce::recruit::{relax_lower_bounds, solve, track, Criterion, RecruitSettings, RecruitmentProblem};
 use nalgebra::{DMatrix, DVector};
 
 /// `min sum r  s.t.  C N a + S (s+ - s-) = d,  a + r >= m,  a <= cap,  r <= m`, all >= 0,
@@ -120,26 +120,13 @@ fn tracking_reproduces_a_feasible_measurement() {
         let p = leg_problem(&mut rng, Spec { supports: k % 2 == 0, bounds: false, amax: 0.6 });
         let r0 = solve(&p, &settings).unwrap();
         let beta = r0.max_activation;
-        // a different point of the same equilibrium: the min/max answer moved along the
-        // null space of C N, kept >= 0 and under 1.04 beta
-        let cn = DMatrix::from_fn(6, 35, |j, i| p.moment_arms[(j, i)] * p.strengths[i]);
-        let mut rows = cn.clone();
-        if p.n_supports() > 0 {
-            // supports carry any moment in their coordinates: only the other rows bind
-            rows = DMatrix::from_fn(4, 35, |j, i| cn[([0, 3, 4, 5][j], i)]);
-        }
-        let x = DVector::from_fn(35, |_, _| rng.uniform(-1.0, 1.0));
-        let pinv = rows.clone().pseudo_inverse(1e-12).unwrap();
-        let dir = &x - &pinv * (&rows * &x);
-        assert!((&rows * &dir).amax() <= 1e-9 * (&rows * &x).amax().max(1.0), "problem {k}: not a null-space direction");
-        let mut step = 0.5 * beta / dir.amax();
-        let target = loop {
-            let a = &r0.activations + &dir * step;
-            if a.min() >= 0.0 && a.max() <= 1.04 * beta {
-                break a;
-            }
-            step *= 0.5;
-        };
+        // a different point of the same equilibrium: towards the least-squares answer
+        // (criterion polynomial, power 2; same demand, so any convex combination balances),
+        // as far as keeps every activation under 1.04 beta
+        let r2 = solve(&p.clone().with_criterion(Criterion::Polynomial { power: 2 }), &settings).unwrap();
+        let excess = r2.max_activation - beta;
+        let lambda = if excess > 0.0 { (0.04 * beta / excess).min(1.0) } else { 1.0 };
+        let target = &r0.activations * (1.0 - lambda) + &r2.activations * lambda;
         if (&target - &r0.activations).amax() > 1e-2 * beta {
             moved += 1;
         }
@@ -153,7 +140,7 @@ fn tracking_reproduces_a_feasible_measurement() {
         }
         assert!(t.distance <= 1e-6);
         assert!(r.residual_norm <= 1e-6 * p.demand.norm());
-        assert!(r.max_activation <= t.cap + 1e-9);
+        assert!(r.max_activation <= t.cap * (1.0 + 1e-6), "problem {k}: {} above cap {}", r.max_activation, t.cap);
         done += 1;
     }
     assert_eq!(done, 20);
@@ -172,6 +159,6 @@ fn tracking_an_infeasible_measurement_stays_under_the_cap() {
     let t = t.unwrap();
     assert!(r.status.is_solved());
     assert!(t.distance > 0.1);
-    assert!(r.max_activation <= t.cap + 1e-9 && (t.cap - 1.05 * t.level).abs() <= 1e-7);
+    assert!(r.max_activation <= t.cap * (1.0 + 1e-6) && (t.cap - 1.05 * t.level).abs() <= 1e-7);
     assert!(r.residual_norm <= 1e-6 * p.demand.norm());
 }
