@@ -221,7 +221,9 @@ paths:
         Muscle forces for one braking or bracing posture: predict_value's request, or
         `subject_id` with `"profile": "current"` (or a version number) in place of
         `subject` and `strength`; then the answer also has
-        `profile_used: {subject_id, profile_id, version}`.
+        `profile_used: {subject_id, profile_id, version}`. With `subject_id`, `session_id`
+        and `trial` (and `emg_use`), the stored session's EMG for that trial is used, and
+        `emg.session` says which.
       operationId: predictions_post
       requestBody:
         content:
@@ -1892,6 +1894,70 @@ components:
       - minmax
       - minmax_lexicographic
       - polynomial
+    EmgBoundRelaxed:
+      type: object
+      description: A measured lower bound that had to be lowered for a solution within strength.
+      required:
+      - muscle
+      - requested_lower
+      - applied_lower
+      - relaxed_by
+      properties:
+        applied_lower:
+          type: number
+          format: double
+          description: 'The lower bound solved with: requested_lower - relaxed_by.'
+        muscle:
+          type: string
+          description: Table A1 name.
+        relaxed_by:
+          type: number
+          format: double
+          description: How much it was lowered, activation (> 0).
+        requested_lower:
+          type: number
+          format: double
+          description: The lower activation bound asked for (the measurement, or the request's own bound if higher).
+    EmgChannelUse:
+      type: object
+      description: One EMG channel of a request and what it did on one leg.
+      required:
+      - channel
+      - measured
+      - muscles
+      - demand_alignment
+      - opposes_demand
+      - applied
+      properties:
+        applied:
+          type: boolean
+          description: |-
+            Whether the measurement entered the recruitment: every channel with
+            "lower_bounds" and "track", the opposing ones with "antagonist_lower_bounds".
+        channel:
+          type: string
+          description: The study channel (MG, LG, SOL, TA, RF, VL, VM, AL, BFLH, BFSH, GMED, GMAX).
+        demand_alignment:
+          type: number
+          format: double
+          description: |-
+            Cosine between the moments of the channel's muscles at full strength and the
+            leg's demand, both off the supports' directions (-1 to 1): negative means
+            their pull opposes what the muscles must produce (docs/recruitment.md).
+        measured:
+          type: number
+          format: double
+          description: The measured activation, fraction of the channel's maximum (0 to 1).
+        muscles:
+          type: array
+          items:
+            type: string
+          description: |-
+            The model muscles (Table A1 names) the channel stands for: the map strength
+            tuning uses (MG and LG: Gastrocnemius; GMED, GMAX: their three parts).
+        opposes_demand:
+          type: boolean
+          description: demand_alignment < 0.
     EmgManifestDto:
       type: object
       description: |-
@@ -2049,6 +2115,28 @@ components:
           example: knee_extension
           pattern: ^(knee_extension|knee_flexion|hip_extension|hip_flexion|hip_abduction|hip_adduction|(one_foot_braking|two_foot_bracing)_(max|half)_(120|105|90))$
       additionalProperties: false
+    EmgSessionUsed:
+      type: object
+      description: The stored session whose EMG a prediction used.
+      required:
+      - subject_id
+      - session_id
+      - trial
+      properties:
+        clamped_to_zero:
+          type: array
+          items:
+            type: string
+          description: Channels whose stored value was below 0 (baseline noise, down to -0.01) and was used as 0.
+        session_id:
+          type: integer
+          format: int64
+        subject_id:
+          type: integer
+          format: int64
+        trial:
+          type: string
+          description: The session's trial (test name).
     EmgSource:
       type: object
       description: A raw file that went into a session, with its SHA-256.
@@ -2062,6 +2150,31 @@ components:
           type: string
           description: SHA-256 of the raw file's bytes (the decoded upload), lowercase hex.
           pattern: ^[0-9a-f]{64}$
+    EmgTrack:
+      type: object
+      description: The `"track"` stage.
+      required:
+      - level_minmax
+      - slack
+      - cap
+      - distance
+      properties:
+        cap:
+          type: number
+          format: double
+          description: 'The activation cap held: level_minmax x slack (plus 1e-7 relative, 1e-8 absolute).'
+        distance:
+          type: number
+          format: double
+          description: Euclidean distance between the tracked muscles' predicted and measured activations.
+        level_minmax:
+          type: number
+          format: double
+          description: The min/max level without tracking, dimensionless.
+        slack:
+          type: number
+          format: double
+          description: The factor the tracked answer may raise the level by (1.05).
     EmgTrialResult:
       type: object
       description: 'One test of a processed EMG session: repetitions averaged, activations normalized.'
@@ -2118,6 +2231,38 @@ components:
             The session's trials (as in a session): one per condition recorded in the
             manifest, and optionally further conditions without EMG. A session holds at least one.
       additionalProperties: false
+    EmgUse:
+      type: string
+      description: |-
+        How measured activations (`emg`) enter the recruitment (docs/recruitment.md):
+        `antagonist_lower_bounds`: the channels whose muscles oppose the leg's demand
+        (negative alignment of their moments with it) bound their muscles' activations
+        from below; `lower_bounds`: every channel given does; `track`: a second-order
+        cone stage after min/max draws the given channels' muscles towards their
+        measurements (least Euclidean distance) in equilibrium, the min/max level
+        allowed to rise by at most 5 % (min/max criterion only). Bounds that leave no
+        solution within strength are lowered by the least total amount, and the
+        response says which and by how much.
+      enum:
+      - antagonist_lower_bounds
+      - lower_bounds
+      - track
+    EmgUsed:
+      type: object
+      description: The measured activations' use in a prediction.
+      required:
+      - emg_use
+      - legs
+      properties:
+        emg_use:
+          $ref: '#/components/schemas/EmgUse'
+        legs:
+          $ref: '#/components/schemas/PerSide_EmgLeg'
+        session:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/EmgSessionUsed'
+            description: Present when the EMG came from a stored session.
     Equations:
       type: object
       description: Which curve each risk comes from.
@@ -2343,6 +2488,37 @@ components:
           - $ref: '#/components/schemas/Bounds'
         criterion:
           $ref: '#/components/schemas/CriterionName'
+        emg:
+          type:
+          - object
+          - 'null'
+          description: 'Per study EMG channel: the measured activation, a fraction of the channel''s maximum, 0 to 1.'
+          additionalProperties:
+            type: number
+            format: double
+            maximum: 1
+            minimum: 0
+          propertyNames:
+            type: string
+            enum:
+            - MG
+            - LG
+            - SOL
+            - TA
+            - RF
+            - VL
+            - VM
+            - AL
+            - BFLH
+            - BFSH
+            - GMED
+            - GMAX
+          minProperties: 1
+        emg_use:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/EmgUse'
+            description: 'With `emg` (or `session_id`): how the measurements enter the recruitment.'
         gravity:
           type:
           - boolean
@@ -2399,6 +2575,15 @@ components:
             to the knee centre (default 0.5, mid-thigh; 0.1 to 1).
           maximum: 1
           minimum: 0.1
+        session_id:
+          type:
+          - integer
+          - 'null'
+          format: int64
+          description: |-
+            Service only, with `subject_id` and `trial`: a stored session of that subject
+            whose EMG for `trial` stands in for `emg`.
+          minimum: 1
         strength:
           oneOf:
           - type: 'null'
@@ -2421,6 +2606,11 @@ components:
             $ref: '#/components/schemas/Coordinate'
           description: Coordinates held by free reactions (default hip_adduction and hip_rotation).
           uniqueItems: true
+        trial:
+          type:
+          - string
+          - 'null'
+          description: 'With `session_id`: the session''s trial (test name, e.g. one_foot_braking_max_120).'
       additionalProperties: false
     LoadInput:
       type: object
@@ -2969,6 +3159,98 @@ components:
             subtalar_angle:
               type: number
               format: double
+    PerSide_EmgLeg:
+      type: object
+      description: A value per leg; a leg not solved is left out.
+      properties:
+        left:
+          type: object
+          description: What the measured activations did on one leg.
+          required:
+          - channels
+          - relaxed
+          - total_relaxation
+          properties:
+            channels:
+              type: array
+              items:
+                $ref: '#/components/schemas/EmgChannelUse'
+              description: Each channel given, its muscles, its role and whether it was applied.
+            level_without_emg:
+              type:
+              - number
+              - 'null'
+              format: double
+              description: 'With bounds: the min/max level of the leg without the measured bounds.'
+            relaxation_cap:
+              type:
+              - number
+              - 'null'
+              format: double
+              description: |-
+                With bounds: the level the bounds may not push the activations beyond,
+                max(1, level_without_emg); above it bounds are relaxed.
+            relaxed:
+              type: array
+              items:
+                $ref: '#/components/schemas/EmgBoundRelaxed'
+              description: |-
+                The bounds lowered by 1e-6 or more (empty: every bound applied holds within
+                1e-6 of its measurement; smaller lowerings are the solver's tolerances, e.g. a
+                bound of exactly 1 held at 1 - 1.1e-7 within strength).
+            total_relaxation:
+              type: number
+              format: double
+              description: The sum of all lowerings, listed or not, activation (the least total violation).
+            track:
+              oneOf:
+              - type: 'null'
+              - $ref: '#/components/schemas/EmgTrack'
+                description: 'With "track": the tracking stage.'
+        right:
+          type: object
+          description: What the measured activations did on one leg.
+          required:
+          - channels
+          - relaxed
+          - total_relaxation
+          properties:
+            channels:
+              type: array
+              items:
+                $ref: '#/components/schemas/EmgChannelUse'
+              description: Each channel given, its muscles, its role and whether it was applied.
+            level_without_emg:
+              type:
+              - number
+              - 'null'
+              format: double
+              description: 'With bounds: the min/max level of the leg without the measured bounds.'
+            relaxation_cap:
+              type:
+              - number
+              - 'null'
+              format: double
+              description: |-
+                With bounds: the level the bounds may not push the activations beyond,
+                max(1, level_without_emg); above it bounds are relaxed.
+            relaxed:
+              type: array
+              items:
+                $ref: '#/components/schemas/EmgBoundRelaxed'
+              description: |-
+                The bounds lowered by 1e-6 or more (empty: every bound applied holds within
+                1e-6 of its measurement; smaller lowerings are the solver's tolerances, e.g. a
+                bound of exactly 1 held at 1 - 1.1e-7 within strength).
+            total_relaxation:
+              type: number
+              format: double
+              description: The sum of all lowerings, listed or not, activation (the least total violation).
+            track:
+              oneOf:
+              - type: 'null'
+              - $ref: '#/components/schemas/EmgTrack'
+                description: 'With "track": the tracking stage.'
     PerSide_JointForces:
       type: object
       description: A value per leg; a leg not solved is left out.
@@ -3286,6 +3568,11 @@ components:
         criterion:
           $ref: '#/components/schemas/CriterionName'
           description: The criterion, as the request named it.
+        emg:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/EmgUsed'
+            description: Present when the request carried EMG (`emg`, or a stored session's trial).
         joint_moments_Nm:
           $ref: '#/components/schemas/PerSide_CoordinateValues'
           description: 'Per leg, per coordinate: the moment the muscles supply, N m (OpenSim''s coordinate signs).'
@@ -4092,6 +4379,37 @@ components:
           - $ref: '#/components/schemas/Bounds'
         criterion:
           $ref: '#/components/schemas/CriterionName'
+        emg:
+          type:
+          - object
+          - 'null'
+          description: 'Per study EMG channel: the measured activation, a fraction of the channel''s maximum, 0 to 1.'
+          additionalProperties:
+            type: number
+            format: double
+            maximum: 1
+            minimum: 0
+          propertyNames:
+            type: string
+            enum:
+            - MG
+            - LG
+            - SOL
+            - TA
+            - RF
+            - VL
+            - VM
+            - AL
+            - BFLH
+            - BFSH
+            - GMED
+            - GMAX
+          minProperties: 1
+        emg_use:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/EmgUse'
+            description: 'With `emg` (or `session_id`): how the measurements enter the recruitment.'
         foot_centre_calcn_m:
           type:
           - array
@@ -4159,6 +4477,15 @@ components:
           description: Seatback angle from the horizontal seat, degrees (default 100, the study's; 60 to 150).
           maximum: 150
           minimum: 60
+        session_id:
+          type:
+          - integer
+          - 'null'
+          format: int64
+          description: |-
+            Service only, with `subject_id` and `trial`: a stored session of that subject
+            whose EMG for `trial` stands in for `emg`.
+          minimum: 1
         strength:
           oneOf:
           - type: 'null'
@@ -4187,6 +4514,11 @@ components:
         task:
           $ref: '#/components/schemas/Task'
           description: one_foot_braking (right foot) or two_foot_bracing (both feet, the pedal values the plate totals).
+        trial:
+          type:
+          - string
+          - 'null'
+          description: 'With `session_id`: the session''s trial (test name, e.g. one_foot_braking_max_120).'
       additionalProperties: false
     TaskSupports:
       oneOf:

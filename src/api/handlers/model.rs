@@ -20,7 +20,19 @@ pub fn conventions() -> BTreeMap<String, String> {
     ]
     .into_iter()
     .map(|(k, v)| (k.to_string(), v.to_string()))
+    .chain(std::iter::once(("emg_channels".to_string(), emg_channels())))
     .collect()
+}
+
+/// The study's EMG channels and the model muscles each stands for (as strength tuning
+/// and the `emg` field of predictions use them).
+fn emg_channels() -> String {
+    use crate::tasks::channels::{channel_muscles, CHANNELS};
+    let map: Vec<String> = CHANNELS.iter().map(|c| format!("{c} = {}", channel_muscles(c).unwrap_or(&[]).join(" + "))).collect();
+    format!(
+        "EMG channel to model muscles (Table 3-2, Table 4-1): {}. A channel's value in a prediction's emg bounds or tracks each of its muscles' activations; as a model activation it is its muscles' total force over their total strength.",
+        map.join("; ")
+    )
 }
 
 pub fn model_info(model: &Model) -> ModelInfo {

@@ -4,6 +4,7 @@ use crate::api::extract::{JsonBody, ReadAccess};
 use crate::api::state::AppState;
 use crate::store::StoreError;
 use crate::tasks::request::{GroupFactors, Strength};
+use crate::tasks::response::EmgSessionUsed;
 use axum::extract::State;
 use axum::Json;
 use serde_json::Value;
@@ -49,21 +50,54 @@ pub async fn resolve(app: &AppState, req: &mut PredictionRequest) -> Result<Opti
     Ok(Some(ProfileUsed { subject_id, profile_id: profile.id, version: profile.version }))
 }
 
+/// Puts the stored session's EMG for `trial` in place of `session_id` + `trial`, and
+/// says which it used (values below 0, baseline noise down to -0.01, are used as 0).
+/// Runs before [`resolve`], which clears `subject_id`.
+pub async fn resolve_emg(app: &AppState, req: &mut PredictionRequest) -> Result<Option<EmgSessionUsed>, ApiError> {
+    let common = req.common();
+    let (Some(subject_id), Some(session_id), Some(trial)) = (common.subject_id, common.session_id, common.trial.clone()) else { return Ok(None) };
+    let row = match app.db(move |s| s.get_session(subject_id, session_id)).await {
+        Err(ApiError::NotFound(_)) => return Err(ApiError::invalid("session_id", format!("subject {subject_id} has no session {session_id}"))),
+        other => other?,
+    };
+    let stored = row.body.get("emg").and_then(Value::as_object);
+    let Some(levels) = stored.and_then(|e| e.get(&trial)).and_then(Value::as_object).filter(|l| !l.is_empty()) else {
+        let has: Vec<&str> = stored.map(|e| e.keys().map(String::as_str).collect()).unwrap_or_default();
+        return Err(ApiError::invalid("trial", format!("session {session_id} has no EMG for trial {trial:?} (it has EMG for: {})", if has.is_empty() { "none".to_string() } else { has.join(", ") })));
+    };
+    let (mut emg, mut clamped) = (std::collections::BTreeMap::new(), Vec::new());
+    for (channel, v) in levels {
+        let x = v.as_f64().ok_or_else(|| ApiError::Internal(format!("session {session_id}: stored emg.{trial}.{channel} is not a number")))?;
+        if x < 0.0 {
+            clamped.push(channel.clone());
+        }
+        emg.insert(channel.clone(), x.max(0.0));
+    }
+    req.substitute_emg(emg);
+    Ok(Some(EmgSessionUsed { subject_id, session_id, trial, clamped_to_zero: clamped }))
+}
+
 async fn predict_one(app: &AppState, body: Value) -> Result<Prediction, ApiError> {
     let mut req: PredictionRequest = from_value(body)?;
     req.validate()?;
+    let session = resolve_emg(app, &mut req).await?;
     let used = resolve(app, &mut req).await?;
     let predict = app.engine.predict;
     let mut out = app.cpu(move |model| predict(model, &req)).await??;
     app.metrics.observe_prediction(&out);
     out.profile_used = used;
+    if let (Some(session), Some(emg)) = (session, out.emg.as_mut()) {
+        emg.session = Some(session);
+    }
     Ok(out)
 }
 
 /// Muscle forces for one braking or bracing posture: predict_value's request, or
 /// `subject_id` with `"profile": "current"` (or a version number) in place of
 /// `subject` and `strength`; then the answer also has
-/// `profile_used: {subject_id, profile_id, version}`.
+/// `profile_used: {subject_id, profile_id, version}`. With `subject_id`, `session_id`
+/// and `trial` (and `emg_use`), the stored session's EMG for that trial is used, and
+/// `emg.session` says which.
 #[utoipa::path(post, path = "/v1/predictions", tag = "predictions", request_body = PredictionRequest,
     responses((status = 200, description = "The prediction", body = Prediction)),
     security(("bearer" = ["read"])))]
