@@ -2513,7 +2513,6 @@ components:
             - BFSH
             - GMED
             - GMAX
-          minProperties: 1
         emg_use:
           oneOf:
           - type: 'null'
@@ -3646,7 +3645,9 @@ components:
         not state: `subject_id` goes with `profile` and without `subject` and
         `strength` (service only); `power` only with the polynomial criterion;
         `seat_friction` and `seat_point_fraction` only with the seat (`"seat": "thigh"`,
-        the tasks' default); `bounds`
+        the tasks' default); `emg_use` with `emg` and only with it (or, service only,
+        `session_id` with `trial` and `subject_id`, in place of `emg`), `"emg_use": "track"`
+        only with the minmax criterion; `bounds`
         only for legs solved, upper not below lower; a model posture for every leg
         solved; a posture within the model's coordinate ranges after mapping; load
         points, forces and moments within their magnitudes. A load that no pulling
@@ -4404,7 +4405,6 @@ components:
             - BFSH
             - GMED
             - GMAX
-          minProperties: 1
         emg_use:
           oneOf:
           - type: 'null'

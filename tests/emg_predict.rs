@@ -209,7 +209,6 @@ fn bad_emg_fields_are_refused_naming_the_field() {
         (json!({"emg": {"XYZ": 0.1}, "emg_use": "lower_bounds"}), "emg.XYZ", "unknown EMG channel"),
         (json!({"emg": {"TA": 1.5}, "emg_use": "lower_bounds"}), "emg.TA", ""),
         (json!({"emg": {"TA": -0.1}, "emg_use": "lower_bounds"}), "emg.TA", ""),
-        (json!({"emg": {}, "emg_use": "lower_bounds"}), "emg", "at least one"),
         (json!({"emg": {"TA": 0.1}}), "emg_use", "required"),
         (json!({"emg_use": "track"}), "emg_use", "needs emg"),
         (json!({"emg": {"TA": 0.1}, "emg_use": "track", "criterion": "polynomial"}), "emg_use", "minmax"),

@@ -93,12 +93,13 @@ fn documented_rule(field: &str, reason: &str) -> bool {
         || f.ends_with(".right") || f.ends_with(".left")
         || (f.starts_with("loads[") && reason.contains("exceeds"))
         || (f == "foot_centre_calcn_m" && reason.contains("exceeds"))
+        || (f == "emg_use" && (reason.contains("emg") || reason.contains("minmax")))
 }
 
 #[test]
 fn schema_valid_requests_are_accepted_but_for_the_documented_rules() {
     let description = resolve(&component("PredictionRequest"))["description"].as_str().unwrap().to_string();
-    for words in ["`power` only with the polynomial criterion", "`seat_friction` and `seat_point_fraction` only with the seat", "`bounds`", "a model posture for every leg", "magnitudes"] {
+    for words in ["`power` only with the polynomial criterion", "`seat_friction` and `seat_point_fraction` only with the seat", "`bounds`", "`emg_use` with `emg`", "a model posture for every leg", "magnitudes"] {
         assert!(description.contains(words), "the spec's PredictionRequest description no longer lists {words:?}");
     }
     let model = Model::embedded();
@@ -106,7 +107,7 @@ fn schema_valid_requests_are_accepted_but_for_the_documented_rules() {
     let (mut accepted, mut solved, mut by_rule) = (0, 0, std::collections::BTreeMap::<String, usize>::new());
     let mut failures: Vec<String> = Vec::new();
     for i in 0..1000 {
-        let mut v = draw(&mut rng, &component("PredictionRequest"), &["subject_id", "profile"]);
+        let mut v = draw(&mut rng, &component("PredictionRequest"), &["subject_id", "profile", "session_id", "trial"]);
         // The seat's options need the seat (a cross-field rule): keep a fifth of the
         // requests that break it (the rule is exercised), mend the others.
         let seated = v.get("seat").map_or(v.get("task").is_some(), |s| s == "thigh");
@@ -115,6 +116,18 @@ fn schema_valid_requests_are_accepted_but_for_the_documented_rules() {
                 o.remove("seat_friction");
                 o.remove("seat_point_fraction");
             }
+        }
+        // The same for the EMG fields: emg_use goes with emg (a cross-field rule).
+        if v.get("emg").is_some() != v.get("emg_use").is_some() && rng.chance(0.8) {
+            if let Some(o) = v.as_object_mut() {
+                o.remove("emg");
+                o.remove("emg_use");
+            }
+        }
+        // and "track" follows the min/max level only
+        let minmax = v.get("criterion").map_or(true, |c| c == "minmax");
+        if !minmax && v.get("emg_use") == Some(&json!("track")) && rng.chance(0.8) {
+            v["emg_use"] = json!("lower_bounds");
         }
         validate(&v, &component("PredictionRequest"), &format!("request {i}")).unwrap_or_else(|e| panic!("the generator drew an invalid request: {e}\n{v}"));
         let refusal = legforce::input::from_value::<PredictionRequest>(v.clone()).and_then(|r| r.validate().and_then(|_| r.load_case(&model).map(|_| ())));

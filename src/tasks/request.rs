@@ -573,15 +573,11 @@ fn emg_schema() -> ObjectBuilder {
         .description(Some("Per study EMG channel: the measured activation, a fraction of the channel's maximum, 0 to 1."))
         .property_names(Some(names))
         .additional_properties(Some(RefOr::T(Schema::Object(value.build()))))
-        .min_properties(Some(1))
 }
 
 /// The EMG fields' rules (listed on [`PredictionRequest`]).
 fn validate_emg(c: &Common<'_>) -> Result<(), FieldError> {
     if let Some(emg) = c.emg {
-        if emg.is_empty() {
-            return Err(FieldError::new("emg", "must name at least one channel"));
-        }
         for (name, &x) in emg {
             let field = format!("emg.{name}");
             if super::channels::channel_muscles(name).is_none() {
@@ -793,7 +789,8 @@ pub struct TaskRequest {
     pub seat_point_fraction: Option<f64>,
     /// Measured activation per study EMG channel (MG, LG, SOL, TA, RF, VL, VM, AL,
     /// BFLH, BFSH, GMED, GMAX), as a fraction of the channel's maximum, 0 to 1 (as
-    /// sessions store them). Applies to every leg solved; `emg_use` says how.
+    /// sessions store them). Applies to every leg solved; `emg_use` says how. A channel
+    /// left out is not measured (no bound, not tracked).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(schema_with = emg_schema)]
     pub emg: Option<BTreeMap<String, f64>>,
@@ -864,7 +861,8 @@ pub struct LoadCaseRequest {
     pub seat_point_fraction: Option<f64>,
     /// Measured activation per study EMG channel (MG, LG, SOL, TA, RF, VL, VM, AL,
     /// BFLH, BFSH, GMED, GMAX), as a fraction of the channel's maximum, 0 to 1 (as
-    /// sessions store them). Applies to every leg solved; `emg_use` says how.
+    /// sessions store them). Applies to every leg solved; `emg_use` says how. A channel
+    /// left out is not measured (no bound, not tracked).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(schema_with = emg_schema)]
     pub emg: Option<BTreeMap<String, f64>>,
@@ -886,7 +884,9 @@ pub struct LoadCaseRequest {
 /// not state: `subject_id` goes with `profile` and without `subject` and
 /// `strength` (service only); `power` only with the polynomial criterion;
 /// `seat_friction` and `seat_point_fraction` only with the seat (`"seat": "thigh"`,
-/// the tasks' default); `bounds`
+/// the tasks' default); `emg_use` with `emg` and only with it (or, service only,
+/// `session_id` with `trial` and `subject_id`, in place of `emg`), `"emg_use": "track"`
+/// only with the minmax criterion; `bounds`
 /// only for legs solved, upper not below lower; a model posture for every leg
 /// solved; a posture within the model's coordinate ranges after mapping; load
 /// points, forces and moments within their magnitudes. A load that no pulling
