@@ -247,3 +247,20 @@ fn export_fe_takes_the_same_fields() {
     let f = fe_ta.get("force_N").or(fe_ta.get("force")).and_then(Value::as_f64).unwrap_or_else(|| panic!("{fe_ta}"));
     assert!((f - ta.force_n).abs() <= 1e-9 * ta.force_n.max(1.0), "{f} vs {}", ta.force_n);
 }
+
+#[test]
+fn the_requests_page_example_bounds_the_antagonists() {
+    let md = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/requests.md")).unwrap();
+    let at = md.find("### Measured co-contraction").expect("docs/requests.md has the EMG section");
+    let start = at + md[at..].find("```json {example=predict}").unwrap() + "```json {example=predict}".len();
+    let text = &md[start..start + md[start..].find("```").unwrap()];
+    let v: Value = serde_json::from_str(text).unwrap();
+    let model = Model::embedded();
+    let p = predict(&model, &v);
+    let leg = p.emg.as_ref().unwrap().legs.right.as_ref().unwrap();
+    let applied: Vec<&str> = leg.channels.iter().filter(|c| c.applied).map(|c| c.channel.as_str()).collect();
+    // what the page says: TA, BFLH and BFSH oppose the braking demand; SOL and VL do not
+    assert_eq!(applied, vec!["BFLH", "BFSH", "TA"]);
+    assert_eq!(bounds_hold(&p), 3);
+    equilibrium(&model, &v);
+}
