@@ -12,6 +12,7 @@
 
 mod conic;
 mod dual;
+mod emg;
 mod lexicographic;
 mod minmax;
 mod polish;
@@ -21,6 +22,7 @@ mod scaling;
 mod settings;
 mod solution;
 
+pub use emg::{relax_lower_bounds, track, BoundRelaxation, Tracking, RELAX_TOL};
 pub use problem::{Contact, Criterion, ProblemError, RecruitmentProblem};
 pub use settings::RecruitSettings;
 pub use solution::{RecruitStatus, Recruitment, StageInfo};
