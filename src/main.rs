@@ -156,6 +156,10 @@ enum Command {
         /// After SIGTERM: the longest wait, seconds, for requests being handled; then the process exits.
         #[arg(long, default_value_t = 30, value_parser = clap::value_parser!(u64).range(1..=3600))]
         shutdown_grace_secs: u64,
+        /// Let pages from this origin call the API from a browser (CORS): `scheme://host[:port]`, repeatable, or `*` for any.
+        /// Off by default: then browsers let only pages served by this server (`/`, `/docs`) read its answers.
+        #[arg(long = "cors-origin", value_name = "ORIGIN")]
+        cors_origin: Vec<String>,
     },
     /// Re-tune every subject with a session newer than its current strength profile (the nightly job).
     /// A subject that failed is held back until its data change; exit 1 only for failures new in this run.
@@ -280,9 +284,10 @@ fn main() -> ExitCode {
             .map(|s| serde_json::to_string_pretty(&s).expect("JSON values serialize")),
         Command::Tune { subject, model } => cli::load_model(model.as_deref())
             .and_then(|m| cli::read_input(&subject).and_then(|t| cli::tune::run(&m, &t).map_err(|e| e.to_string()))),
-        Command::Serve { addr, db, seed_subjects, request_timeout_secs, header_timeout_secs, max_connections, shutdown_drain_secs, shutdown_grace_secs } => {
+        Command::Serve { addr, db, seed_subjects, request_timeout_secs, header_timeout_secs, max_connections, shutdown_drain_secs, shutdown_grace_secs, cors_origin } => {
             let secs = std::time::Duration::from_secs;
-            cli::service::serve(cli::service::ServeOptions {
+            legforce::api::web::CorsOrigins::parse(&cors_origin).and_then(|cors| cli::service::serve(cli::service::ServeOptions {
+                cors,
                 addr,
                 db: cli::service::db_path(db.as_deref()),
                 seed_subjects,
@@ -293,7 +298,7 @@ fn main() -> ExitCode {
                     shutdown_drain: secs(shutdown_drain_secs.min(shutdown_grace_secs)),
                     shutdown_grace: secs(shutdown_grace_secs),
                 },
-            })
+            }))
         }
         Command::Retune { db } => cli::service::retune(&cli::service::db_path(db.as_deref())),
         Command::Token(TokenCommand::Create { scope, db, label, expires_in }) => {

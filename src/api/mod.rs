@@ -13,6 +13,7 @@ pub mod openapi;
 pub mod router;
 pub mod state;
 pub mod tuning;
+pub mod web;
 
 pub use router::app;
 pub use state::{AppState, Engine, Limits};

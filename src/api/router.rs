@@ -9,6 +9,7 @@ use super::error::ApiError;
 use super::metrics;
 use super::handlers::{emg_sessions, health, injury, model, predictions, sessions, strength, subjects, tokens, tuning_runs};
 use super::state::AppState;
+use super::web;
 use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
 use axum::http::header;
 use axum::middleware::{self, Next};
@@ -17,7 +18,9 @@ use axum::routing::{get, post};
 use axum::Router;
 use std::time::Instant;
 use tower_http::sensitive_headers::SetSensitiveRequestHeadersLayer;
-use tower_http::trace::{DefaultMakeSpan, DefaultOnResponse, TraceLayer};
+use tower::util::option_layer;
+use tower_http::compression::CompressionLayer;
+use tower_http::trace::{DefaultOnResponse, TraceLayer};
 use tracing::Level;
 
 pub fn app(state: AppState) -> Router {
@@ -52,12 +55,21 @@ pub fn app(state: AppState) -> Router {
         .layer(DefaultBodyLimit::max(body_limit))
         .layer(middleware::from_fn_with_state(state.clone(), timeout))
         .layer(middleware::from_fn_with_state(state.clone(), track))
-        // Spans carry method, URI and version only (no headers).
+        // gzip when the client accepts it (tower-http's default predicate: bodies of 32
+        // bytes or more, not images, gRPC or event streams; JSON and problem+json included).
+        .layer(CompressionLayer::new())
+        // Inside the request id (below), so preflight answers carry one too.
+        .layer(option_layer(state.cors.layer()))
+        // Spans carry method, URI, version and the request id only (no other headers).
         .layer(
             TraceLayer::new_for_http()
-                .make_span_with(DefaultMakeSpan::new().level(Level::INFO))
+                .make_span_with(|req: &Request| {
+                    let id = req.headers().get(&web::REQUEST_ID).and_then(|v| v.to_str().ok()).unwrap_or("");
+                    tracing::info_span!("request", method = %req.method(), uri = %req.uri(), version = ?req.version(), request_id = %id)
+                })
                 .on_response(DefaultOnResponse::new().level(Level::INFO)),
         )
+        .layer(middleware::from_fn(web::request_id))
         // Marks Authorization as sensitive so no layer prints it (tokens stay out of logs).
         .layer(SetSensitiveRequestHeadersLayer::new([header::AUTHORIZATION]))
         .with_state(state)

@@ -65,6 +65,8 @@ pub struct AppState {
     pub store: Arc<dyn Store>,
     pub metrics: Arc<Metrics>,
     pub limits: Arc<Limits>,
+    /// `--cors-origin` (off unless given).
+    pub cors: Arc<super::web::CorsOrigins>,
     cpu: Arc<Semaphore>,
     stopping: Arc<AtomicBool>,
 }
@@ -72,11 +74,16 @@ pub struct AppState {
 impl AppState {
     pub fn new(model: Arc<Model>, store: Arc<dyn Store>, limits: Limits) -> AppState {
         let cpu = Arc::new(Semaphore::new(limits.cpu_workers.max(1)));
-        AppState { engine: Engine::default(), model, store, metrics: Arc::new(Metrics::default()), limits: Arc::new(limits), cpu, stopping: Arc::new(AtomicBool::new(false)) }
+        AppState { engine: Engine::default(), model, store, metrics: Arc::new(Metrics::default()), limits: Arc::new(limits), cors: Arc::default(), cpu, stopping: Arc::new(AtomicBool::new(false)) }
     }
 
     pub fn with_engine(mut self, engine: Engine) -> AppState {
         self.engine = engine;
+        self
+    }
+
+    pub fn with_cors(mut self, cors: super::web::CorsOrigins) -> AppState {
+        self.cors = Arc::new(cors);
         self
     }
 

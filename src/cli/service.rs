@@ -41,6 +41,7 @@ pub struct ServeOptions {
     pub seed_subjects: bool,
     pub request_timeout: Duration,
     pub conn: api::ConnLimits,
+    pub cors: api::web::CorsOrigins,
 }
 
 /// Runs the service until SIGTERM / ctrl-c. Prints `listening on ADDR` on stdout once bound.
@@ -71,7 +72,10 @@ pub fn serve(opts: ServeOptions) -> Result<String, String> {
         tracing::info!("{msg}");
     }
     let limits = Limits { request_timeout: opts.request_timeout, ..Limits::default() };
-    let state = AppState::new(Arc::new(Model::embedded()), Arc::new(store), limits);
+    if opts.cors != api::web::CorsOrigins::Off {
+        tracing::info!(origins = ?opts.cors, "CORS: browsers let pages from these origins call the API");
+    }
+    let state = AppState::new(Arc::new(Model::embedded()), Arc::new(store), limits).with_cors(opts.cors.clone());
     let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build().map_err(|e| format!("tokio: {e}"))?;
     rt.block_on(async move {
         let shutdown = api::shutdown_signal();

@@ -1,0 +1,148 @@
+//! What browsers rely on, through the router without a socket: a request id on every
+//! response (problems included), CORS only when configured, gzip when accepted.
+
+#[path = "http_common/mod.rs"]
+mod common;
+
+use axum::body::Body;
+use axum::http::{HeaderMap, Request, StatusCode};
+use common::*;
+use legforce::api::web::CorsOrigins;
+use legforce::api::{AppState, Limits};
+use std::io::Read;
+use tower::ServiceExt;
+
+fn app_with(cors: CorsOrigins) -> axum::Router {
+    let dir = temp_dir("web");
+    let store = store_with_tokens(&dir.join("t.db"));
+    legforce::api::app(AppState::new(model(), store, Limits::default()).with_cors(cors))
+}
+
+/// One request, headers as given, the raw reply (no spec check: preflights and
+/// compressed bodies are not JSON documents of an operation).
+async fn raw(router: &axum::Router, method: &str, path: &str, headers: &[(&str, &str)], body: Option<&str>) -> (StatusCode, HeaderMap, Vec<u8>) {
+    let mut b = Request::builder().method(method).uri(path);
+    for (k, v) in headers {
+        b = b.header(*k, *v);
+    }
+    let req = b.body(body.map_or_else(Body::empty, |s| Body::from(s.to_string()))).unwrap();
+    let resp = router.clone().oneshot(req).await.unwrap();
+    let (parts, body) = resp.into_parts();
+    let bytes = http_body_util::BodyExt::collect(body).await.unwrap().to_bytes().to_vec();
+    (parts.status, parts.headers, bytes)
+}
+
+fn header<'a>(h: &'a HeaderMap, name: &str) -> Option<&'a str> {
+    h.get(name).map(|v| v.to_str().unwrap())
+}
+
+fn gunzip(b: &[u8]) -> Vec<u8> {
+    let mut out = Vec::new();
+    flate2::read::GzDecoder::new(b).read_to_end(&mut out).unwrap();
+    out
+}
+
+#[tokio::test]
+async fn every_response_has_a_request_id_generated_or_echoed() {
+    let app = test_app();
+    let bearer = format!("Bearer {READ}");
+    // 200, 401, 404, 405, 422 (the last four problem+json), each with an id of its own.
+    let cases: [(&str, &str, Option<&str>, Option<&str>, u16); 5] = [
+        ("GET", "/healthz", None, None, 200),
+        ("GET", "/v1/subjects", None, None, 401),
+        ("GET", "/no/such/thing", None, None, 404),
+        ("PATCH", "/healthz", None, None, 405),
+        ("POST", "/v1/predictions", Some(bearer.as_str()), Some(r#"{"task":"one_foot_braking"}"#), 422),
+    ];
+    let mut seen = std::collections::BTreeSet::new();
+    for (method, path, auth, body, status) in cases {
+        let mut h = vec![("content-type", "application/json")];
+        if let Some(a) = auth {
+            h.push(("authorization", a));
+        }
+        let (s, headers, bytes) = raw(&app.router, method, path, &h, body).await;
+        assert_eq!(s.as_u16(), status, "{method} {path}: {}", String::from_utf8_lossy(&bytes));
+        if status >= 400 {
+            assert_eq!(header(&headers, "content-type"), Some("application/problem+json"), "{method} {path}");
+        }
+        let id = header(&headers, "x-request-id").unwrap_or_else(|| panic!("{method} {path}: no x-request-id"));
+        assert!(id.len() == 32 && id.bytes().all(|c| c.is_ascii_hexdigit()), "{id}");
+        assert!(seen.insert(id.to_string()), "id {id} repeated");
+    }
+    // A client's own id comes back unchanged, on success and on a problem.
+    for path in ["/healthz", "/v1/subjects"] {
+        let r = app.call_with("GET", path, None, None, &[("x-request-id", "trace-42.a_b")]).await;
+        assert_eq!(r.headers.get("x-request-id").unwrap(), "trace-42.a_b", "{path}");
+    }
+    // One too long to log is replaced, not echoed.
+    let long = "a".repeat(legforce::api::web::REQUEST_ID_MAX + 1);
+    let r = app.call_with("GET", "/healthz", None, None, &[("x-request-id", &long)]).await;
+    assert_eq!(r.headers.get("x-request-id").unwrap().len(), 32);
+}
+
+#[tokio::test]
+async fn cors_is_off_unless_configured() {
+    let router = app_with(CorsOrigins::Off);
+    let pre = [("origin", "http://localhost:3000"), ("access-control-request-method", "POST"), ("access-control-request-headers", "authorization,content-type")];
+    let (s, h, _) = raw(&router, "OPTIONS", "/v1/predictions", &pre, None).await;
+    assert_eq!(s, StatusCode::METHOD_NOT_ALLOWED);
+    assert!(h.get("access-control-allow-origin").is_none());
+    let (s, h, _) = raw(&router, "GET", "/healthz", &[("origin", "http://localhost:3000")], None).await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(h.get("access-control-allow-origin").is_none());
+}
+
+#[tokio::test]
+async fn cors_answers_preflights_for_configured_origins_only() {
+    let cors = CorsOrigins::parse(&["http://localhost:3000".into()]).unwrap();
+    let router = app_with(cors);
+    let pre = |origin| [("origin", origin), ("access-control-request-method", "POST"), ("access-control-request-headers", "authorization,content-type")];
+    let (s, h, _) = raw(&router, "OPTIONS", "/v1/predictions", &pre("http://localhost:3000"), None).await;
+    assert!(s.is_success(), "{s}");
+    assert_eq!(header(&h, "access-control-allow-origin"), Some("http://localhost:3000"));
+    assert!(header(&h, "access-control-allow-methods").unwrap().contains("POST"));
+    let allowed = header(&h, "access-control-allow-headers").unwrap().to_ascii_lowercase();
+    assert!(allowed.contains("authorization") && allowed.contains("content-type"), "{allowed}");
+    assert!(h.get("x-request-id").is_some(), "a preflight answer carries a request id too");
+    // Another origin gets no permission.
+    let (_, h, _) = raw(&router, "OPTIONS", "/v1/predictions", &pre("http://evil.example"), None).await;
+    assert!(h.get("access-control-allow-origin").is_none());
+    // The real request: allowed, and a problem is readable too (the page can show why).
+    let (s, h, _) = raw(&router, "GET", "/v1/subjects", &[("origin", "http://localhost:3000")], None).await;
+    assert_eq!(s, StatusCode::UNAUTHORIZED);
+    assert_eq!(header(&h, "access-control-allow-origin"), Some("http://localhost:3000"));
+    assert!(header(&h, "access-control-expose-headers").unwrap().to_ascii_lowercase().contains("x-request-id"));
+    // `*`: any origin.
+    let router = app_with(CorsOrigins::Any);
+    let (_, h, _) = raw(&router, "GET", "/healthz", &[("origin", "http://anything.example:8000")], None).await;
+    assert_eq!(header(&h, "access-control-allow-origin"), Some("*"));
+}
+
+#[tokio::test]
+async fn json_is_gzipped_when_the_client_accepts_it() {
+    let app = test_app();
+    let body = prediction_request().to_string();
+    let auth = format!("Bearer {READ}");
+    let base = [("authorization", auth.as_str()), ("content-type", "application/json")];
+    let (s, h, plain) = raw(&app.router, "POST", "/v1/predictions", &base, Some(&body)).await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(h.get("content-encoding").is_none(), "not asked for, not compressed");
+    let mut with_gzip = base.to_vec();
+    with_gzip.push(("accept-encoding", "gzip"));
+    let (s, h, zipped) = raw(&app.router, "POST", "/v1/predictions", &with_gzip, Some(&body)).await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(header(&h, "content-encoding"), Some("gzip"));
+    assert_eq!(header(&h, "content-type"), Some("application/json"));
+    let a: serde_json::Value = serde_json::from_slice(&plain).unwrap();
+    let b: serde_json::Value = serde_json::from_slice(&gunzip(&zipped)).unwrap();
+    assert_eq!(without_timings(a), without_timings(b));
+    assert!(zipped.len() * 3 < plain.len(), "gzip {} of {} bytes", zipped.len(), plain.len());
+    // A problem document too.
+    let bad = r#"{"task":"one_foot_braking","subject":{"mass_kg":-1}}"#;
+    let (s, h, zipped) = raw(&app.router, "POST", "/v1/predictions", &with_gzip, Some(bad)).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(header(&h, "content-encoding"), Some("gzip"));
+    let p: serde_json::Value = serde_json::from_slice(&gunzip(&zipped)).unwrap();
+    assert_eq!(p["status"], 422);
+    assert!(p["field"].is_string(), "{p}");
+}
