@@ -146,3 +146,41 @@ async fn json_is_gzipped_when_the_client_accepts_it() {
     assert_eq!(p["status"], 422);
     assert!(p["field"].is_string(), "{p}");
 }
+
+/// `/docs`: Swagger UI from the binary, open, with the served document, loading nothing
+/// from elsewhere (every src/href relative, the online validator off, a CSP that allows
+/// this server only).
+#[tokio::test]
+async fn docs_render_the_served_openapi_document_offline_without_a_token() {
+    let app = test_app();
+    for path in ["/docs", "/docs/"] {
+        let (s, h, body) = raw(&app.router, "GET", path, &[], None).await;
+        assert_eq!(s, StatusCode::OK, "{path}");
+        assert_eq!(header(&h, "content-type"), Some("text/html; charset=utf-8"));
+        let csp = header(&h, "content-security-policy").unwrap();
+        assert!(csp.contains("default-src 'self'") && csp.contains("connect-src 'self'"), "{csp}");
+        let html = String::from_utf8(body).unwrap();
+        assert!(html.contains("<base href=\"/docs/\">"), "{html}");
+        assert!(html.contains("swagger-ui-bundle.js") && html.contains("id=\"swagger-ui\""), "{html}");
+        for attr in html.split(['"', '\'']).filter(|a| a.contains("://")) {
+            panic!("{path} loads {attr}");
+        }
+    }
+    let (s, h, js) = raw(&app.router, "GET", "/docs/swagger-ui-bundle.js", &[], None).await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(header(&h, "content-type").unwrap().contains("javascript"));
+    assert!(String::from_utf8_lossy(&js).contains("SwaggerUIBundle"));
+    let (_, _, init) = raw(&app.router, "GET", "/docs/swagger-initializer.js", &[], None).await;
+    let init = String::from_utf8(init).unwrap();
+    assert!(init.contains("\"url\": \"/docs/openapi.json\""), "{init}");
+    assert!(init.contains("\"validatorUrl\": \"none\""), "{init}");
+    let (s, h, spec) = raw(&app.router, "GET", "/docs/openapi.json", &[], None).await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(header(&h, "content-type"), Some("application/json"));
+    let spec: serde_json::Value = serde_json::from_slice(&spec).unwrap();
+    assert_eq!(&spec, common::spec());
+    assert!(spec["paths"]["/v1/predictions"]["post"].is_object());
+    let (s, h, body) = raw(&app.router, "GET", "/docs/no-such-file.js", &[], None).await;
+    assert_eq!(s, StatusCode::NOT_FOUND);
+    assert_eq!(header(&h, "content-type"), Some("application/problem+json"), "{}", String::from_utf8_lossy(&body));
+}

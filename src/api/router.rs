@@ -1,7 +1,7 @@
 //! The one route table, and the layers every request passes.
 //!
 //! Scopes (checked by each handler's first extractor, before the body is read):
-//! open: /healthz, /readyz, GET /v1/model; read: every other GET, /metrics, and the
+//! open: /healthz, /readyz, GET /v1/model, /docs; read: every other GET, /metrics, and the
 //! computations that store nothing (predictions, POST /v1/strength-tuning);
 //! write: subject, session and profile changes; admin: POST /v1/tuning-runs and /v1/tokens.
 
@@ -50,6 +50,10 @@ pub fn app(state: AppState) -> Router {
         .route("/v1/injury-risk", post(injury::post))
         .route("/v1/tokens", get(tokens::list).post(tokens::create))
         .route("/v1/tokens/{token_id}", axum::routing::delete(tokens::revoke))
+        // The API reference (open, offline: src/api/web).
+        .route("/docs", get(web::docs_index))
+        .route("/docs/", get(web::docs_index))
+        .route("/docs/{*file}", get(web::docs_file))
         .fallback(not_found)
         .method_not_allowed_fallback(method_not_allowed)
         .layer(DefaultBodyLimit::max(body_limit))

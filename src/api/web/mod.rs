@@ -1,12 +1,15 @@
 //! What a browser needs beside the JSON API: CORS for pages served elsewhere, compressed
 //! responses, a request id on every response, the API reference at `/docs`.
 
-use axum::extract::Request;
+use super::error::ApiError;
+use axum::extract::{Path, Request};
 use axum::http::{header, HeaderName, HeaderValue, Method};
 use axum::middleware::Next;
-use axum::response::Response;
+use axum::response::{IntoResponse, Response};
+use std::sync::{Arc, OnceLock};
 use std::time::Duration;
 use tower_http::cors::{AllowOrigin, CorsLayer};
+use utoipa_swagger_ui::Config;
 
 pub const REQUEST_ID: HeaderName = HeaderName::from_static("x-request-id");
 
@@ -118,6 +121,66 @@ pub async fn request_id(mut req: Request, next: Next) -> Response {
     let mut resp = next.run(req).await;
     resp.headers_mut().insert(REQUEST_ID, id);
     resp
+}
+
+/// Where `/docs` loads the document from (this server, the same bytes as `legforce openapi`
+/// gives as YAML).
+pub const DOCS_SPEC: &str = "/docs/openapi.json";
+
+/// What the browser may load on the pages this server serves: its own files only (and
+/// data: images, Swagger UI's icons), calls to this server only. This is what keeps `/docs`
+/// and `/` offline even if a bundled script tried to reach elsewhere: the browser refuses.
+pub const CSP: &str = "default-src 'self'; img-src 'self' data:; style-src 'self' 'unsafe-inline'; script-src 'self'; connect-src 'self'; frame-ancestors 'none'; base-uri 'self'; form-action 'none'";
+
+fn docs_config() -> Arc<Config<'static>> {
+    static C: OnceLock<Arc<Config<'static>>> = OnceLock::new();
+    C.get_or_init(|| {
+        // validator_url "none": Swagger UI would otherwise send the document to an online
+        // validator for its badge. The token typed into "Authorize" stays in the page
+        // (persistAuthorization off, so not in localStorage).
+        Arc::new(Config::new([DOCS_SPEC]).validator_url("none").try_it_out_enabled(true).persist_authorization(false).display_operation_id(false))
+    })
+    .clone()
+}
+
+fn spec_json() -> &'static str {
+    static S: OnceLock<String> = OnceLock::new();
+    S.get_or_init(|| super::openapi::json().to_string())
+}
+
+fn page(content_type: &str, bytes: impl Into<axum::body::Body>) -> Response {
+    (
+        [
+            (header::CONTENT_TYPE, HeaderValue::from_str(content_type).unwrap_or(HeaderValue::from_static("application/octet-stream"))),
+            (header::CONTENT_SECURITY_POLICY, HeaderValue::from_static(CSP)),
+            (header::X_CONTENT_TYPE_OPTIONS, HeaderValue::from_static("nosniff")),
+        ],
+        bytes.into(),
+    )
+        .into_response()
+}
+
+/// `GET /docs` and `/docs/`: Swagger UI's page, with a `<base>` so that its relative
+/// asset paths resolve under /docs/ whether or not the URL ends in a slash.
+pub async fn docs_index() -> Response {
+    docs_file(Path(String::new())).await
+}
+
+/// `GET /docs/{file}`: Swagger UI's files from the binary (utoipa-swagger-ui's vendored
+/// copy, embedded at build time) and the OpenAPI document.
+pub async fn docs_file(Path(file): Path<String>) -> Response {
+    if file == DOCS_SPEC.trim_start_matches("/docs/") {
+        return page("application/json", spec_json());
+    }
+    match utoipa_swagger_ui::serve(&file, docs_config()) {
+        Ok(Some(f)) if file.is_empty() || file == "index.html" => {
+            let html = String::from_utf8_lossy(&f.bytes).replacen("<head>", "<head>\n    <base href=\"/docs/\">", 1);
+            page("text/html; charset=utf-8", html)
+        }
+        Ok(Some(f)) => page(&f.content_type, f.bytes.into_owned()),
+        Ok(None) => ApiError::NotFound(format!("no file /docs/{file}")).into_response(),
+        Err(e) => ApiError::Internal(format!("swagger ui: {e}")).into_response(),
+    }
 }
 
 #[cfg(test)]
