@@ -38,11 +38,23 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
-    /// Muscle lengths and moment arms (JSON in, JSON on stdout; docs/requests.md).
+    /// Muscle lengths and moment arms (JSON in, JSON on stdout; docs/requests.md), or OpenSim storage files of them.
     MomentArms {
         /// Request file (JSON), or - for stdin.
         #[arg(long)]
         input: PathBuf,
+        /// json (stdout), sto (lengths and moment arms, m) or mot (the postures, degrees) files in --out.
+        #[arg(long, value_enum, default_value_t = cli::opensim::MomentArmsFormat::Json)]
+        format: cli::opensim::MomentArmsFormat,
+        /// Directory for the sto/mot files (created if missing).
+        #[arg(long, required_if_eq_any = [("format", "sto"), ("format", "mot")])]
+        out: Option<PathBuf>,
+        /// File-name stem of the sto/mot files.
+        #[arg(long, default_value = "legforce")]
+        name: String,
+        /// Time of row k in the sto/mot files: k x DT seconds (the rows are the postures in order).
+        #[arg(long, default_value_t = 1.0)]
+        dt: f64,
         /// Model directory written by import-osim (default: the embedded musculoskeletal/delp1990).
         #[arg(long)]
         model: Option<PathBuf>,
@@ -52,6 +64,27 @@ enum Command {
         /// Request file (JSON), or - for stdin.
         #[arg(long)]
         input: PathBuf,
+        /// Model directory written by import-osim (default: the embedded musculoskeletal/delp1990).
+        #[arg(long)]
+        model: Option<PathBuf>,
+    },
+    /// OpenSim storage files of one or more predictions: muscle forces and activations (.sto) or postures (.mot).
+    Export {
+        /// A prediction or request, or a JSON array of them (one row each, in order), or - for stdin.
+        #[arg(long)]
+        input: PathBuf,
+        /// sto: NAME_force.sto (N) and NAME_activation.sto; mot: NAME_posture.mot (degrees).
+        #[arg(long, value_enum)]
+        format: cli::opensim::Format,
+        /// Directory for the files (created if missing).
+        #[arg(long)]
+        out: PathBuf,
+        /// File-name stem.
+        #[arg(long, default_value = "legforce")]
+        name: String,
+        /// Time of row k: k x DT seconds.
+        #[arg(long, default_value_t = 1.0)]
+        dt: f64,
         /// Model directory written by import-osim (default: the embedded musculoskeletal/delp1990).
         #[arg(long)]
         model: Option<PathBuf>,
@@ -254,8 +287,18 @@ fn main() -> ExitCode {
     }
     let result = match args.command {
         Command::ImportOsim { osim, map, out } => cli::import_osim::run(&osim, &map, &out),
-        Command::MomentArms { input, model } => cli::load_model(model.as_deref())
-            .and_then(|m| cli::read_input(&input).and_then(|t| cli::moment_arms::run(&m, &t).map_err(|e| e.to_string()))),
+        Command::MomentArms { input, model, format, out, name, dt } => cli::load_model(model.as_deref()).and_then(|m| {
+            cli::read_input(&input).and_then(|t| match (format, out) {
+                (cli::opensim::MomentArmsFormat::Json, _) => cli::moment_arms::run(&m, &t).map_err(|e| e.to_string()),
+                (f, Some(out)) => {
+                    let f = if f == cli::opensim::MomentArmsFormat::Sto { cli::opensim::Format::Sto } else { cli::opensim::Format::Mot };
+                    cli::opensim::moment_arms(&m, &t, f, &out, &name, dt)
+                }
+                (_, None) => Err("--out: is required with --format sto or mot".into()),
+            })
+        }),
+        Command::Export { input, format, out, name, dt, model } => cli::load_model(model.as_deref())
+            .and_then(|m| cli::read_input(&input).and_then(|t| cli::opensim::export(&m, &t, format, &out, &name, dt))),
         Command::Predict { input, model } => cli::load_model(model.as_deref())
             .and_then(|m| cli::read_input(&input).and_then(|t| cli::predict::run(&m, &t).map_err(|e| e.to_string()))),
         Command::ExportFe { input, format, legs, mass_basis, units, id_offset, id_map, t0, ramp, mat_muscle, force_curves, model } => cli::load_model(model.as_deref()).and_then(|m| {

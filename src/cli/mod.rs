@@ -5,6 +5,7 @@ pub mod export_fe;
 pub mod import_osim;
 pub mod injury_risk;
 pub mod moment_arms;
+pub mod opensim;
 pub mod predict;
 pub mod tune;
 pub mod service;

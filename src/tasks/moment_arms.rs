@@ -127,6 +127,11 @@ impl MomentArmRequest {
         Ok((segments, postures))
     }
 
+    /// The postures as the model's coordinates of `side`, degrees (OpenSim's signs), checked as [`Self::compute`] checks them.
+    pub fn model_postures_deg(&self, model: &Model) -> Result<Vec<[f64; 6]>, FieldError> {
+        Ok(self.checked(model)?.1.iter().map(|q| q.0.map(f64::to_degrees)).collect())
+    }
+
     pub fn compute(&self, model: &Model) -> Result<MomentArmResponse, FieldError> {
         let (segments, postures) = self.checked(model)?;
         let scaled;
