@@ -183,6 +183,77 @@ paths:
       security:
       - bearer:
         - read
+  /v1/leg-geometry:
+    post:
+      tags:
+      - model
+      summary: Where the leg's bodies and muscle paths are at a posture
+      description: Where the leg's bodies and muscle paths are at a posture (pelvis frame, m), for drawing it.
+      operationId: model_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/LegGeometryRequest'
+        required: true
+      responses:
+        '200':
+          description: Body origins and muscle paths
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/LegGeometry'
+        '400':
+          description: Malformed JSON (including numbers beyond f64 such as 1e309)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '401':
+          description: No token, a malformed Authorization header, or an unknown token
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '403':
+          description: The token lacks the scope
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body over 2 MiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Content-Type is not JSON
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: A field is missing, of the wrong type or out of range; `field` names it
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '500':
+          description: Internal error (the cause is in the server log)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The request took longer than the time limit, or the database is unreachable
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+      security:
+      - bearer:
+        - read
   /v1/model:
     get:
       tags:
@@ -2231,6 +2302,43 @@ components:
           type: number
           format: double
           description: Probability, 0 to 1.
+    GeometryBody:
+      type: object
+      description: 'One body of the leg: its frame''s origin (the joint centre it hangs from).'
+      required:
+      - name
+      - origin_m
+      properties:
+        name:
+          type: string
+          example: femur_r
+        origin_m:
+          type: array
+          items:
+            type: number
+            format: double
+          description: m, pelvis frame.
+    GeometryMuscle:
+      type: object
+      description: 'One muscle: the path of each of its OpenSim elements through the points active at the posture.'
+      required:
+      - name
+      - paths_m
+      properties:
+        name:
+          type: string
+          description: Table A1 name, as in a prediction's `muscles[].name`.
+          example: Soleus
+        paths_m:
+          type: array
+          items:
+            type: array
+            items:
+              type: array
+              items:
+                type: number
+                format: double
+          description: Per element, its path points in order, m, pelvis frame.
     Group:
       type: string
       description: Table 4-1's strength groups.
@@ -2319,6 +2427,48 @@ components:
         population:
           $ref: '#/components/schemas/Population'
           description: The population values used (the request's, or the study's defaults).
+    LegGeometry:
+      type: object
+      description: |-
+        Positions in the pelvis frame (OpenSim's: x forward, y up, z to the right), m; the
+        sagittal side view is (x, y).
+      required:
+      - side
+      - bodies
+      - muscles
+      properties:
+        bodies:
+          type: array
+          items:
+            $ref: '#/components/schemas/GeometryBody'
+          description: Pelvis first, then the leg's bodies from hip to toes.
+        muscles:
+          type: array
+          items:
+            $ref: '#/components/schemas/GeometryMuscle'
+          description: The 35 muscles, Table A1 order.
+        side:
+          $ref: '#/components/schemas/Side'
+    LegGeometryRequest:
+      type: object
+      description: |-
+        A leg at a posture, on the model scaled to the segment lengths when given (a
+        prediction's `subject.segment_lengths_m` and `model_posture_deg.<side>` draw what it solved).
+      required:
+      - side
+      - posture_deg
+      properties:
+        posture_deg:
+          $ref: '#/components/schemas/ModelPosture'
+          description: The six coordinates, degrees, OpenSim's signs, within the model's ranges.
+        segment_lengths_m:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/SegmentLengths'
+            description: 'Absent: the unscaled model.'
+        side:
+          $ref: '#/components/schemas/Side'
+      additionalProperties: false
     LoadBody:
       type: string
       description: A body of a leg that a load can act on.

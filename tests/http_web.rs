@@ -184,3 +184,89 @@ async fn docs_render_the_served_openapi_document_offline_without_a_token() {
     assert_eq!(s, StatusCode::NOT_FOUND);
     assert_eq!(header(&h, "content-type"), Some("application/problem+json"), "{}", String::from_utf8_lossy(&body));
 }
+
+/// `/`: the results page from the binary, open, its script and style from this server only.
+#[tokio::test]
+async fn the_results_page_is_served_from_the_binary_without_a_token() {
+    let app = test_app();
+    let (s, h, body) = raw(&app.router, "GET", "/", &[], None).await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(header(&h, "content-type"), Some("text/html; charset=utf-8"));
+    assert!(header(&h, "content-security-policy").unwrap().contains("script-src 'self'"));
+    let html = String::from_utf8(body).unwrap();
+    assert!(html.contains("<script src=\"/web/app.js\"></script>") && html.contains("href=\"/web/style.css\""), "{html}");
+    for attr in html.split(['"', '\'']).filter(|a| a.contains("://")) {
+        panic!("/ loads {attr}");
+    }
+    let (s, h, js) = raw(&app.router, "GET", "/web/app.js", &[], None).await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(header(&h, "content-type"), Some("text/javascript; charset=utf-8"));
+    let js = String::from_utf8(js).unwrap();
+    // The page calls this server's API by path only; the one URL in it is SVG's namespace.
+    assert!(js.contains("'/v1/predictions'") && js.contains("'/v1/leg-geometry'"));
+    let urls: Vec<&str> = js.split('\'').filter(|a| a.contains("://")).collect();
+    assert_eq!(urls, ["http://www.w3.org/2000/svg"]);
+    // The README's example, prefilled.
+    for v in ["74.4", "603.1", "one_foot_braking", "121.5"] {
+        assert!(js.contains(v), "{v}");
+    }
+    let (s, _, _) = raw(&app.router, "GET", "/web/style.css", &[], None).await;
+    assert_eq!(s, StatusCode::OK);
+    let (s, h, _) = raw(&app.router, "GET", "/web/secret.txt", &[], None).await;
+    assert_eq!(s, StatusCode::NOT_FOUND);
+    assert_eq!(header(&h, "content-type"), Some("application/problem+json"));
+}
+
+/// The side view's geometry: the hip at the pelvis's hip joint, bodies chained hip to toes,
+/// every muscle's path ends where its length says (the path's polyline length is the
+/// moment-arms length), scaled with the segment lengths; bad input names the field.
+#[tokio::test]
+async fn leg_geometry_is_the_models_kinematics_at_the_posture() {
+    let app = test_app();
+    let posture = serde_json::json!({"hip_flexion": 60, "hip_adduction": -5, "hip_rotation": 0, "knee_angle": -40, "ankle_angle": 10, "subtalar_angle": 0});
+    let seg = serde_json::json!({"hip_to_hip_m": 0.167, "femur_m": 0.428, "leg_m": 0.412});
+    let body = serde_json::json!({"side": "right", "segment_lengths_m": seg, "posture_deg": posture});
+    let r = app.call("POST", "/v1/leg-geometry", Some(READ), Some(&body.to_string())).await;
+    assert_eq!(r.status, 200, "{}", r.text);
+    let bodies = r.body["bodies"].as_array().unwrap();
+    let names: Vec<&str> = bodies.iter().map(|b| b["name"].as_str().unwrap()).collect();
+    assert_eq!(names[0], "pelvis");
+    assert!(names.contains(&"femur_r") && names.contains(&"tibia_r") && names.contains(&"calcn_r"), "{names:?}");
+    let at = |n: &str| -> Vec<f64> { bodies.iter().find(|b| b["name"] == n).unwrap()["origin_m"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect() };
+    let dist = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>().sqrt();
+    // Hip to knee is the femur's length give or take the knee's coupled translation (a few mm).
+    let thigh = dist(&at("femur_r"), &at("tibia_r"));
+    assert!((thigh - 0.428).abs() < 0.02, "hip to knee {thigh} m");
+    // Flexed hip: the knee is forward of and below the hip (x forward, y up).
+    assert!(at("tibia_r")[0] > at("femur_r")[0] + 0.2 && at("tibia_r")[1] < at("femur_r")[1], "{:?} {:?}", at("femur_r"), at("tibia_r"));
+    let muscles = r.body["muscles"].as_array().unwrap();
+    assert_eq!(muscles.len(), 35);
+    // Each muscle's strength-weighted element length is the moment-arms route's length.
+    let req: legforce::tasks::moment_arms::MomentArmRequest = legforce::input::from_value(serde_json::json!({"side": "right", "segment_lengths": seg, "postures": [posture]})).unwrap();
+    let lengths = req.compute(&model()).unwrap();
+    let mut checked = 0;
+    for m in muscles {
+        let name = m["name"].as_str().unwrap();
+        let paths = m["paths_m"].as_array().unwrap();
+        if paths.len() != 1 {
+            continue;
+        }
+        let pts: Vec<Vec<f64>> = paths[0].as_array().unwrap().iter().map(|p| p.as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect()).collect();
+        let l: f64 = pts.windows(2).map(|w| dist(&w[0], &w[1])).sum();
+        assert!((l - lengths.results[0].length_m[name]).abs() < 1e-12, "{name}: path {l} m, moment-arms {} m", lengths.results[0].length_m[name]);
+        checked += 1;
+    }
+    assert!(checked >= 20, "{checked} single-element muscles checked");
+    for (body, status, field) in [
+        (r#"{"side":"right"}"#, 422, "posture_deg"),
+        (&serde_json::json!({"side": "right", "posture_deg": {"hip_flexion": 60, "hip_adduction": -5, "hip_rotation": 0, "knee_angle": 40, "ankle_angle": 10, "subtalar_angle": 0}}).to_string()[..], 422, "posture_deg.knee_angle"),
+        (&serde_json::json!({"side": "right", "posture_deg": posture, "segment_lengths_m": {"hip_to_hip_m": 0.167, "femur_m": 5.0, "leg_m": 0.412}}).to_string()[..], 422, "segment_lengths_m.femur_m"),
+        (&serde_json::json!({"side": "up", "posture_deg": posture}).to_string()[..], 422, "side"),
+    ] {
+        let r = app.call("POST", "/v1/leg-geometry", Some(READ), Some(body)).await;
+        assert_eq!(r.status, status, "{body}: {}", r.text);
+        assert!(is_problem(&r));
+        assert_eq!(r.body["field"], field, "{body}: {}", r.text);
+    }
+    assert_eq!(app.call("POST", "/v1/leg-geometry", None, Some(&body.to_string())).await.status, 401);
+}

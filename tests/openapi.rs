@@ -39,7 +39,7 @@ async fn every_documented_operation_is_routed() {
             }
         }
     }
-    assert_eq!(n, 26);
+    assert_eq!(n, 27);
 }
 
 #[test]

@@ -62,6 +62,7 @@ def main():
     ap.add_argument("--legforce", default="target/release/legforce")
     ap.add_argument("--out", default=f"{FIXTURES}/read_back.json")
     args = ap.parse_args()
+    osim.Logger.removeFileSink()  # no opensim.log in the working directory
     out = {"generator": GENERATOR, "opensim_version": osim.GetVersionAndDate(), "files": {}}
     with tempfile.TemporaryDirectory() as d:
         for cmd in (

@@ -29,7 +29,7 @@ Limits: JSON bodies up to 2 MiB (413; POST /v1/subjects/{subject_id}/emg-session
         sessions::create, sessions::list, sessions::get, emg_sessions::create,
         strength::tune_subject, strength::list, strength::current, strength::version, strength::tune_inline,
         tuning_runs::create, tuning_runs::get,
-        predictions::post, predictions::batch, injury::post,
+        predictions::post, predictions::batch, injury::post, crate::api::web::geometry::post,
         tokens::list, tokens::create, tokens::revoke,
     ),
     // The moment-arms request and response belong to the CLI (`legforce moment-arms`);

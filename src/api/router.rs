@@ -1,8 +1,8 @@
 //! The one route table, and the layers every request passes.
 //!
 //! Scopes (checked by each handler's first extractor, before the body is read):
-//! open: /healthz, /readyz, GET /v1/model, /docs; read: every other GET, /metrics, and the
-//! computations that store nothing (predictions, POST /v1/strength-tuning);
+//! open: /healthz, /readyz, GET /v1/model, / and /web/*, /docs; read: every other GET, /metrics, and the
+//! computations that store nothing (predictions, POST /v1/strength-tuning, POST /v1/leg-geometry);
 //! write: subject, session and profile changes; admin: POST /v1/tuning-runs and /v1/tokens.
 
 use super::error::ApiError;
@@ -50,7 +50,10 @@ pub fn app(state: AppState) -> Router {
         .route("/v1/injury-risk", post(injury::post))
         .route("/v1/tokens", get(tokens::list).post(tokens::create))
         .route("/v1/tokens/{token_id}", axum::routing::delete(tokens::revoke))
-        // The API reference (open, offline: src/api/web).
+        .route("/v1/leg-geometry", post(web::geometry::post))
+        // The results page and the API reference (open, offline: src/api/web).
+        .route("/", get(web::index))
+        .route("/web/{file}", get(web::web_file))
         .route("/docs", get(web::docs_index))
         .route("/docs/", get(web::docs_index))
         .route("/docs/{*file}", get(web::docs_file))

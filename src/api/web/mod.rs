@@ -11,6 +11,8 @@ use std::time::Duration;
 use tower_http::cors::{AllowOrigin, CorsLayer};
 use utoipa_swagger_ui::Config;
 
+pub mod geometry;
+
 pub const REQUEST_ID: HeaderName = HeaderName::from_static("x-request-id");
 
 /// Longest request id echoed as sent; a longer one (or one with characters outside
@@ -180,6 +182,25 @@ pub async fn docs_file(Path(file): Path<String>) -> Response {
         Ok(Some(f)) => page(&f.content_type, f.bytes.into_owned()),
         Ok(None) => ApiError::NotFound(format!("no file /docs/{file}")).into_response(),
         Err(e) => ApiError::Internal(format!("swagger ui: {e}")).into_response(),
+    }
+}
+
+/// The results page's files, in the binary (no build step, no network).
+const INDEX_HTML: &str = include_str!("static/index.html");
+const APP_JS: &str = include_str!("static/app.js");
+const STYLE_CSS: &str = include_str!("static/style.css");
+
+/// `GET /`: the results page (open: the token is typed into the page, which sends it).
+pub async fn index() -> Response {
+    page("text/html; charset=utf-8", INDEX_HTML)
+}
+
+/// `GET /web/{file}`: the page's script and style sheet.
+pub async fn web_file(Path(file): Path<String>) -> Response {
+    match file.as_str() {
+        "app.js" => page("text/javascript; charset=utf-8", APP_JS),
+        "style.css" => page("text/css; charset=utf-8", STYLE_CSS),
+        _ => ApiError::NotFound(format!("no file /web/{file}")).into_response(),
     }
 }
 
