@@ -170,6 +170,7 @@ fn results_page_and_docs_in_headless_chromium() {
         }
         let summary = c.find(Locator::Id("max-activation")).await.unwrap().attr("data-value").await.unwrap().unwrap();
         assert!(close(summary.parse().unwrap(), p["max_activation"].as_f64().unwrap()));
+        c.execute("document.getElementById('results').scrollIntoView()", vec![]).await.unwrap();
         let png = c.screenshot().await.unwrap();
         std::fs::write(shots.join("results.png"), &png).unwrap();
 

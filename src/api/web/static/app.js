@@ -79,7 +79,7 @@ function legsOf(p) {
 // One leg's bars: force (N) and activation side by side, sorted by force, the min/max level marked.
 function barChart(p, side) {
   const muscles = p.muscles.filter((m) => m.side === side).slice().sort((a, b) => b.force_N - a.force_N || a.name.localeCompare(b.name));
-  const rowH = 16, labelW = 170, forceW = 330, gap = 30, actW = 250, top = 34;
+  const rowH = 16, labelW = 165, forceW = 260, gap = 24, actW = 200, top = 34;
   const width = labelW + forceW + gap + actW + 20;
   const height = top + rowH * muscles.length + 30;
   const maxF = Math.max(1, ...muscles.map((m) => m.force_N));
@@ -136,7 +136,7 @@ function legDrawing(geo, p, side) {
   for (const m of geo.muscles) for (const path of m.paths_m) pts.push(...path);
   const xs = pts.map((q) => q[0]), ys = pts.map((q) => q[1]);
   const minX = Math.min(...xs), maxX = Math.max(...xs), minY = Math.min(...ys), maxY = Math.max(...ys);
-  const W = 420, pad = 20;
+  const W = 380, pad = 20;
   const s = (W - 2 * pad) / Math.max(maxX - minX, maxY - minY);
   const H = Math.round((maxY - minY) * s + 2 * pad);
   const X = (q) => pad + (q[0] - minX) * s, Y = (q) => H - pad - (q[1] - minY) * s;
