@@ -1,14 +1,15 @@
 //! The one route table, and the layers every request passes.
 //!
 //! Scopes (checked by each handler's first extractor, before the body is read):
-//! open: /healthz, /readyz, GET /v1/model; read: every other GET, /metrics, and the
-//! computations that store nothing (predictions, POST /v1/strength-tuning);
+//! open: /healthz, /readyz, GET /v1/model, / and /web/*, /docs; read: every other GET, /metrics, and the
+//! computations that store nothing (predictions, POST /v1/strength-tuning, POST /v1/leg-geometry);
 //! write: subject, session and profile changes; admin: POST /v1/tuning-runs and /v1/tokens.
 
 use super::error::ApiError;
 use super::metrics;
 use super::handlers::{emg_sessions, health, injury, model, predictions, sessions, strength, subjects, tokens, tuning_runs};
 use super::state::AppState;
+use super::web;
 use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
 use axum::http::header;
 use axum::middleware::{self, Next};
@@ -17,7 +18,9 @@ use axum::routing::{get, post};
 use axum::Router;
 use std::time::Instant;
 use tower_http::sensitive_headers::SetSensitiveRequestHeadersLayer;
-use tower_http::trace::{DefaultMakeSpan, DefaultOnResponse, TraceLayer};
+use tower::util::option_layer;
+use tower_http::compression::CompressionLayer;
+use tower_http::trace::{DefaultOnResponse, TraceLayer};
 use tracing::Level;
 
 pub fn app(state: AppState) -> Router {
@@ -47,17 +50,33 @@ pub fn app(state: AppState) -> Router {
         .route("/v1/injury-risk", post(injury::post))
         .route("/v1/tokens", get(tokens::list).post(tokens::create))
         .route("/v1/tokens/{token_id}", axum::routing::delete(tokens::revoke))
+        .route("/v1/leg-geometry", post(web::geometry::post))
+        // The results page and the API reference (open, offline: src/api/web).
+        .route("/", get(web::index))
+        .route("/web/{file}", get(web::web_file))
+        .route("/docs", get(web::docs_index))
+        .route("/docs/", get(web::docs_index))
+        .route("/docs/{*file}", get(web::docs_file))
         .fallback(not_found)
         .method_not_allowed_fallback(method_not_allowed)
         .layer(DefaultBodyLimit::max(body_limit))
         .layer(middleware::from_fn_with_state(state.clone(), timeout))
         .layer(middleware::from_fn_with_state(state.clone(), track))
-        // Spans carry method, URI and version only (no headers).
+        // gzip when the client accepts it (tower-http's default predicate: bodies of 32
+        // bytes or more, not images, gRPC or event streams; JSON and problem+json included).
+        .layer(CompressionLayer::new())
+        // Inside the request id (below), so preflight answers carry one too.
+        .layer(option_layer(state.cors.layer()))
+        // Spans carry method, URI, version and the request id only (no other headers).
         .layer(
             TraceLayer::new_for_http()
-                .make_span_with(DefaultMakeSpan::new().level(Level::INFO))
+                .make_span_with(|req: &Request| {
+                    let id = req.headers().get(&web::REQUEST_ID).and_then(|v| v.to_str().ok()).unwrap_or("");
+                    tracing::info_span!("request", method = %req.method(), uri = %req.uri(), version = ?req.version(), request_id = %id)
+                })
                 .on_response(DefaultOnResponse::new().level(Level::INFO)),
         )
+        .layer(middleware::from_fn(web::request_id))
         // Marks Authorization as sensitive so no layer prints it (tokens stay out of logs).
         .layer(SetSensitiveRequestHeadersLayer::new([header::AUTHORIZATION]))
         .with_state(state)
