@@ -1,8 +1,9 @@
 //! Issue 11, finding 1: C3D files whose header or parameter counts declare far
-//! more data than they hold. `c3dio` 0.8 sized its buffers from those counts
-//! (a points grid from the header alone, the analog grid before the layout
-//! check): a few-KB file made it allocate tens of GB, and the failed
-//! allocation aborted the process (CLI exit 134, the server gone).
+//! more data than they hold. `c3dio` 0.8 (the reader legforce used until issue
+//! 16) sized its buffers from those counts: a few-KB file made it allocate
+//! tens of GB, and the failed allocation aborted the process (CLI exit 134,
+//! the server gone). legforce's own reader sizes everything from the checked
+//! layout.
 //!
 //! Each reproducer is built here from a minimal valid file and refused by
 //! `emg::c3d_check::check` before any allocation, with a message naming the
@@ -20,6 +21,8 @@ pub struct Built {
     /// Byte offsets of parameter values, for patching.
     pub point_frames_at: usize,
     pub analog_used_at: usize,
+    /// Byte offset of `ANALOG:LABELS`' two dimensions.
+    pub labels_dims_at: usize,
 }
 
 fn param(out: &mut Vec<u8>, group: i8, name: &str, kind: i8, dims: &[u8], data: &[u8]) -> usize {
@@ -53,16 +56,25 @@ fn i16s(v: &[i16]) -> Vec<u8> {
 }
 
 pub fn build(labels: &[&str], spc: u16, frames: u16) -> Built {
+    build_long(labels, spc, frames as usize)
+}
+
+/// [`build`] for any number of frames: beyond 65535 the header's last frame
+/// is 65535 and `POINT:LONG_FRAMES` (a float) holds the count.
+pub fn build_long(labels: &[&str], spc: u16, frames: usize) -> Built {
     let n = labels.len();
     let mut p = vec![1u8, 0x50, 1, 0x54];
     group(&mut p, 1, "POINT");
     param(&mut p, 1, "USED", 2, &[], &i16s(&[0]));
-    let point_frames_at = param(&mut p, 1, "FRAMES", 2, &[], &i16s(&[frames as i16]));
+    let point_frames_at = param(&mut p, 1, "FRAMES", 2, &[], &i16s(&[frames.min(65535) as u16 as i16]));
+    if frames > 65535 {
+        param(&mut p, 1, "LONG_FRAMES", 4, &[], &f32s(&[frames as f32]));
+    }
     param(&mut p, 1, "RATE", 4, &[], &f32s(&[100.0]));
     group(&mut p, 2, "ANALOG");
     let analog_used_at = param(&mut p, 2, "USED", 2, &[], &i16s(&[n as i16]));
     let lab: Vec<u8> = labels.iter().flat_map(|l| format!("{l:<4}").into_bytes()).collect();
-    param(&mut p, 2, "LABELS", -1, &[4, n as u8], &lab);
+    let labels_dims_at = param(&mut p, 2, "LABELS", -1, &[4, n as u8], &lab) - 2;
     let units: Vec<u8> = labels.iter().flat_map(|_| *b"V   ").collect();
     param(&mut p, 2, "UNITS", -1, &[4, n as u8], &units);
     param(&mut p, 2, "SCALE", 4, &[n as u8], &f32s(&vec![0.001; n]));
@@ -80,7 +92,7 @@ pub fn build(labels: &[&str], spc: u16, frames: u16) -> Built {
     word(2, 0);
     word(3, spf);
     word(4, 1);
-    word(5, frames);
+    word(5, frames.min(65535) as u16);
     word(9, 2 + pblocks as u16);
     word(10, spc);
     h[12..16].copy_from_slice(&0.1f32.to_le_bytes());
@@ -89,6 +101,7 @@ pub fn build(labels: &[&str], spc: u16, frames: u16) -> Built {
     let mut bytes = h.to_vec();
     let point_frames_at = point_frames_at + 512;
     let analog_used_at = analog_used_at + 512;
+    let labels_dims_at = labels_dims_at + 512;
     bytes.extend(p);
     let mut k = 0usize;
     for _ in 0..frames {
@@ -101,7 +114,7 @@ pub fn build(labels: &[&str], spc: u16, frames: u16) -> Built {
     }
     let len = bytes.len().div_ceil(512).max(3 + pblocks) * 512;
     bytes.resize(len, 0);
-    Built { bytes, point_frames_at, analog_used_at }
+    Built { bytes, point_frames_at, analog_used_at, labels_dims_at }
 }
 
 pub fn set_word(b: &mut [u8], w: usize, v: u16) {
@@ -113,7 +126,7 @@ fn refused(bytes: &[u8], parts: &[&str]) -> String {
     for p in parts {
         assert!(msg.contains(p), "{msg:?} lacks {p:?}");
     }
-    // And the reader refuses it with the same reason, without reaching c3dio.
+    // And the reader refuses it with the same reason, before decoding a sample.
     match read_c3d_bytes("emg.c3d", bytes) {
         Err(legforce::emg::io::ReadError::C3d(m)) => assert_eq!(m, msg),
         other => panic!("{other:?}"),
@@ -142,6 +155,7 @@ fn the_minimal_file_opens() {
 
 /// Header words 2 and 5: 65535 points x 65535 frames. c3dio allocated the
 /// points grid from the header alone: 65535 x 65535 x 24 bytes = 103 GB.
+/// (Points are never decoded now, but the frames' bytes must be in the file.)
 #[test]
 fn header_points_and_frames_beyond_the_file_are_refused() {
     let mut b = build(&["EMG1", "Fx"], 10, 30).bytes;
@@ -166,13 +180,32 @@ fn analog_layout_that_disagrees_with_the_header_is_refused() {
     refused(b, &["header word 3 declares 0 analog samples per frame", "ANALOG:USED 1000 x 65535"]);
 }
 
-/// POINT:FRAMES 30000 in a file of 30 frames: the declared data size against the bytes present.
+/// POINT:FRAMES 30000 in a file whose header says 30 frames: the header's
+/// frame range defines the data (c3dio read 30000 frames and so allocated for
+/// them); a parameter that disagrees with it is not a reason to refuse.
 #[test]
-fn point_frames_beyond_the_file_are_refused() {
+fn point_frames_that_disagree_with_the_header_do_not_count() {
     let mut bb = build(&["EMG1", "Fx"], 10, 30);
     let at = bb.point_frames_at;
     bb.bytes[at..at + 2].copy_from_slice(&30000i16.to_le_bytes());
-    refused(&bb.bytes, &["POINT:FRAMES declares 30000 frames", "= 1200000 bytes", "but the file has"]);
+    let lay = check(&bb.bytes).unwrap();
+    assert_eq!((lay.frames, lay.samples_per_channel), (30, 300), "{}", lay.frames_from);
+    assert_eq!(read_c3d_bytes("f.c3d", &bb.bytes).unwrap().len(), 300);
+}
+
+/// More than 65535 frames: the header saturates at 65535 and
+/// POINT:LONG_FRAMES counts them; the count must fit in the file.
+#[test]
+fn long_frames_are_read_and_must_fit_in_the_file() {
+    let b = build_long(&["EMG1"], 1, 70_000);
+    let lay = check(&b.bytes).unwrap();
+    assert_eq!((lay.frames, lay.frames_from.as_str()), (70_000, "POINT:LONG_FRAMES"));
+    let r = read_c3d_bytes("long.c3d", &b.bytes).unwrap();
+    assert_eq!(r.len(), 70_000);
+    // The last sample is the builder's pattern at k = 69999.
+    assert_eq!(r.channels[0][69_999], ((69_999 * 7 % 200) as f64 - 100.0) * 0.001f32 as f64);
+    let cut = &b.bytes[..b.bytes.len() - 4096];
+    refused(cut, &["POINT:LONG_FRAMES declares 70000 frames", "but the file has"]);
 }
 
 #[test]
@@ -208,11 +241,12 @@ fn truncated_and_inconsistent_sections_are_refused_without_panic() {
     let mut b = good.clone();
     set_word(&mut b, 9, 2);
     refused(&b, &["header word 9 puts the data at block 2"]);
-    // A parameter whose dimensions run past the section.
-    let mut b = good.clone();
-    let at = 512 + 4 + 10 + 9; // POINT:USED's dimension count
-    b[at] = 255;
-    assert!(check(&b).is_err());
+    // A parameter whose dimensions run past the section: ANALOG:LABELS 255 x 255.
+    let bb = build(&["EMG1", "Fx"], 10, 30);
+    let mut b = bb.bytes.clone();
+    b[bb.labels_dims_at] = 255;
+    b[bb.labels_dims_at + 1] = 255;
+    refused(&b, &["parameter LABELS's dimensions [255, 255] exceed the parameter section"]);
 }
 
 /// The sample ceiling: 2 channels x 10 samples x 430000 frames... is built

@@ -1,15 +1,11 @@
-//! C3D reader: `emg::io::read_c3d_bytes` (budget check, then c3dio). A crash is
-//! a panic outside the reader's catch_unwind, an allocation over libFuzzer's
+//! C3D reader: `emg::io::read_c3d_bytes` (budget check, then legforce's own
+//! reader). A crash is any panic, an allocation over libFuzzer's
 //! -malloc_limit_mb, or a file the budget check passed whose samples exceed it.
 #![no_main]
 use legforce::emg::{c3d_check, io};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    // c3dio panics the reader catches are not findings; a panic that escapes is
-    // (libfuzzer-sys aborts on it).
-    static QUIET: std::sync::Once = std::sync::Once::new();
-    QUIET.call_once(|| std::panic::set_hook(Box::new(|_| {})));
     let checked = c3d_check::check(data);
     match io::read_c3d_bytes("fuzz.c3d", data) {
         Ok(r) => {

@@ -1,44 +1,42 @@
-//! Budget checks on a C3D file before `c3dio` reads it.
+//! The C3D file's header and parameter section, read and checked before any
+//! sample is decoded.
 //!
-//! `c3dio` 0.8 sizes its buffers from counts it takes on trust: the header's
-//! point count and frame range (a points grid of frames x points is allocated
-//! from the header alone), `POINT:FRAMES` (and `TRIAL:ACTUAL_*_FIELD`,
-//! `POINT:LONG_FRAMES`), `ANALOG:USED` and the header's analog samples per
-//! channel per frame (the analog grid, allocated before the analog layout is
-//! checked). A 5 KB file could make it allocate tens of gigabytes; an
-//! allocation failure aborts the process, which `catch_unwind` cannot catch.
-//!
-//! [`check`] reads the header and walks the parameter section itself (the same
-//! walk `c3dio` makes, with every index bounds-checked), computes every size
-//! `c3dio` will allocate from them with `c3dio`'s own formulas, and refuses the
-//! file unless
+//! legforce reads C3D itself ([`super::c3d`]): the header, the parameter
+//! section and the analog samples of the data section (points are skipped,
+//! never decoded). Everything it allocates is sized from counts a file
+//! declares, so [`check`] computes those sizes first and refuses the file
+//! unless
 //!
 //! * the parameter section is at most [`C3D_MAX_PARAMETER_BLOCKS`] blocks and
-//!   holds at most [`C3D_MAX_PARAMETERS`] groups and parameters;
-//! * `ANALOG:USED` is one integer, 1 to [`super::io::MAX_CHANNELS`], and the
+//!   holds at most [`C3D_MAX_PARAMETERS`] groups and parameters, and every
+//!   group and parameter lies inside it;
+//! * `ANALOG:USED` (any numeric type; the header's word 3 / word 10 where the
+//!   parameter is absent) is 1 to [`super::io::MAX_CHANNELS`], and the
 //!   header's analog samples per frame (word 3) equal `ANALOG:USED` x the
-//!   samples per channel per frame (word 10, at least 1);
-//! * the frames the header's frame range (words 4 and 5) declares, times the
-//!   points of one frame (word 2), fit in the data bytes the file has, and in
-//!   [`C3D_MAX_POINT_SAMPLES`];
-//! * the frames `c3dio` will read (`POINT:FRAMES`, or the trial fields or
-//!   `POINT:LONG_FRAMES` where they say so) times the bytes of one frame fit in
-//!   the data bytes the file has;
+//!   samples per channel per frame (word 10, at least 1): the two together
+//!   define where each sample lies in a frame;
+//! * the frames the file declares (see [`C3dLayout::frames_from`]) times the
+//!   bytes of one frame fit in the data bytes the file has;
 //! * the analog values those frames hold are at most
 //!   [`super::io::MAX_RECORDING_SAMPLES`].
 //!
-//! With these, what `c3dio` allocates is bounded by a small multiple of the
-//! file's size and by the ceilings, whatever the file declares. The messages
-//! name the header word or the parameter and give the numbers.
+//! So what the reader allocates is bounded by the file's size and by the
+//! ceilings, whatever the file declares. The messages name the header word or
+//! the parameter and give the numbers.
 //!
 //! The C3D layout (c3d.org, "The C3D File Format User Guide"): 512-byte
 //! blocks; block 1 is the header, 16-bit words: word 1 byte 1 = first block of
 //! the parameter section, word 2 = points per frame, word 3 = analog
 //! measurements per frame (all channels), words 4-5 = first and last frame,
 //! words 7-8 = scale factor (negative: floating-point data), word 9 = first
-//! block of the data, word 10 = analog samples per channel per frame. The
-//! parameter section's first block has the processor type in byte 4
-//! (84 Intel, 85 DEC, 86 SGI/MIPS); groups and parameters follow from byte 5.
+//! block of the data, word 10 = analog samples per channel per frame, words
+//! 11-12 = frame rate. The parameter section's first block has the processor
+//! type in byte 4 (84 Intel, 85 DEC, 86 SGI/MIPS); groups and parameters
+//! follow from byte 5, each with a signed name length (negative: locked), a
+//! signed group id (negative: a group; positive: a parameter of that group),
+//! the name, a 16-bit offset to the next entry (0: the last), then for a
+//! parameter its type (-1 character, 1 byte, 2 16-bit integer, 4 float),
+//! dimensions and data.
 
 use super::io::{MAX_CHANNELS, MAX_RECORDING_SAMPLES};
 
@@ -47,227 +45,280 @@ use super::io::{MAX_CHANNELS, MAX_RECORDING_SAMPLES};
 pub const C3D_MAX_PARAMETER_BLOCKS: usize = 512;
 /// Most groups plus parameters in the parameter section.
 pub const C3D_MAX_PARAMETERS: usize = 8192;
-/// Most point samples (frames x points) the header may declare: `c3dio`
-/// allocates a 24-byte slot for each from the header alone.
-pub const C3D_MAX_POINT_SAMPLES: usize = 4 * 1024 * 1024;
+/// Most point samples (frames x points) a file may declare. Points are
+/// skipped, not decoded; the ceiling keeps the frame arithmetic far from
+/// overflow and refuses absurd headers early.
+pub const C3D_MAX_POINT_SAMPLES: usize = 64 * 1024 * 1024;
 
 /// What the header and parameters declare, after the checks.
 #[derive(Debug, Clone, PartialEq)]
 pub struct C3dLayout {
-    /// Points per frame as `c3dio` counts them (header word 2; 0 when the frame range is empty).
+    /// Points per frame (header word 2).
     pub points: usize,
     /// Analog channels (`ANALOG:USED`).
     pub analog_channels: usize,
     /// Analog samples per channel per frame (header word 10).
     pub samples_per_channel_per_frame: usize,
-    /// Frames `c3dio` reads.
+    /// Frames read.
     pub frames: usize,
+    /// Where `frames` comes from (header words 4-5, or for more than 65535
+    /// frames `POINT:FRAMES`, `POINT:LONG_FRAMES` or `TRIAL:ACTUAL_*_FIELD`).
+    pub frames_from: String,
     /// Bytes of one frame in the data section.
     pub bytes_per_frame: usize,
     /// Bytes from the data start block to the end of the file.
     pub data_bytes: usize,
     /// Samples per channel (frames x samples per channel per frame).
     pub samples_per_channel: usize,
+    /// Floating-point data (header words 7-8 negative).
+    pub float_data: bool,
+    pub processor: Processor,
+    /// Byte offset of the data section in the file.
+    pub data_start: usize,
 }
 
-#[derive(Clone, Copy, PartialEq, Debug)]
-enum Processor {
+/// The processor type of parameter byte 4: how numbers are stored.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Processor {
+    /// Little-endian integers, IEEE floats (84).
     Intel,
+    /// Little-endian integers, VAX F floats (85).
     Dec,
+    /// Big-endian integers and IEEE floats (86; SGI).
     Mips,
 }
 
 impl Processor {
-    fn u16(self, b: [u8; 2]) -> u16 {
+    pub fn u16(self, b: [u8; 2]) -> u16 {
         match self {
             Processor::Mips => u16::from_be_bytes(b),
             _ => u16::from_le_bytes(b),
         }
     }
-    fn i16(self, b: [u8; 2]) -> i16 {
+    pub fn i16(self, b: [u8; 2]) -> i16 {
         self.u16(b) as i16
     }
-    /// As `c3dio` converts (DEC: words swapped, exponent adjusted).
-    fn f32(self, b: [u8; 4]) -> f32 {
+    /// DEC stores VAX F floats: the 16-bit halves of the IEEE layout swapped
+    /// and an exponent bias of 128 with the hidden bit at 0.5, i.e. 4 times
+    /// the IEEE value of the swapped bytes.
+    pub fn f32(self, b: [u8; 4]) -> f32 {
         match self {
             Processor::Intel => f32::from_le_bytes(b),
             Processor::Mips => f32::from_be_bytes(b),
-            Processor::Dec => {
-                if b[1] == 0 {
-                    f32::from_le_bytes([b[2], b[3], b[0], b[1]])
-                } else {
-                    f32::from_le_bytes([b[2], b[3], b[0], b[1] - 1])
-                }
-            }
+            Processor::Dec => f32::from_le_bytes([b[2], b[3], b[0], b[1]]) / 4.0,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Processor::Intel => "Intel",
+            Processor::Dec => "DEC",
+            Processor::Mips => "MIPS",
+        }
+    }
+}
+
+/// A parameter's storage type.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Kind {
+    Char,
+    Byte,
+    Int,
+    Float,
+}
+
+impl Kind {
+    fn size(self) -> usize {
+        match self {
+            Kind::Char | Kind::Byte => 1,
+            Kind::Int => 2,
+            Kind::Float => 4,
         }
     }
 }
 
 /// One parameter of the parameter section: where its data is.
-struct Param {
+#[derive(Debug, Clone)]
+pub struct Param {
     group_id: i8,
-    name: Vec<u8>,
-    kind: i8,
-    /// Dimensions as `c3dio` keeps them (zeros dropped; ones dropped except for text).
-    dims: Vec<u8>,
+    /// Upper case, as the standard writes names (compared case-blind).
+    name: String,
+    pub kind: Kind,
+    pub dims: Vec<usize>,
     data: std::ops::Range<usize>,
 }
 
-struct Section<'a> {
+/// The parameter section, walked and bounds-checked.
+pub struct Section<'a> {
     bytes: &'a [u8],
     processor: Processor,
-    group_names: Vec<(i8, Vec<u8>)>,
+    /// (id, upper-case name) of each group.
+    groups: Vec<(i8, String)>,
     params: Vec<Param>,
 }
 
-const REQUIRED_GROUPS: [&str; 8] =
-    ["POINT", "ANALOG", "FORCE_PLATFORM", "EVENT", "EVENT_CONTEXT", "TRIAL", "MANUFACTURER", "SEG"];
-
-fn at(b: &[u8], i: usize, what: &str) -> Result<u8, String> {
-    b.get(i).copied().ok_or_else(|| format!("parameter section ends inside {what} (byte {})", 512 + i))
-}
-
-fn range(b: &[u8], start: usize, len: usize, what: &str) -> Result<std::ops::Range<usize>, String> {
+fn range(b: &[u8], start: usize, len: usize, what: &dyn Fn() -> String) -> Result<std::ops::Range<usize>, String> {
     match start.checked_add(len) {
         Some(end) if end <= b.len() => Ok(start..end),
-        _ => Err(format!("{what} runs past the end of the parameter section")),
+        _ => Err(format!("{} runs past the end of the parameter section", what())),
     }
 }
 
 impl<'a> Section<'a> {
-    /// Walk the groups and parameters as `c3dio` does, checking every index.
-    fn parse(bytes: &'a [u8], processor: Processor) -> Result<Section<'a>, String> {
-        let mut s = Section { bytes, processor, group_names: Vec::new(), params: Vec::new() };
+    /// Walk the groups and parameters, checking every index.
+    pub fn parse(bytes: &'a [u8], processor: Processor) -> Result<Section<'a>, String> {
+        let mut s = Section { bytes, processor, groups: Vec::new(), params: Vec::new() };
         let b = bytes;
         let mut index = 4usize;
-        loop {
-            if index + 1 >= b.len() {
-                break;
-            }
+        while index + 2 <= b.len() {
+            let nchars = b[index] as i8;
             let gid = b[index + 1] as i8;
-            if gid == 0 {
+            // A zero name length or group id ends the section.
+            if nchars == 0 || gid == 0 {
                 break;
             }
-            if s.group_names.len() + s.params.len() >= C3D_MAX_PARAMETERS {
+            if s.groups.len() + s.params.len() >= C3D_MAX_PARAMETERS {
                 return Err(format!(
                     "the parameter section holds more than {C3D_MAX_PARAMETERS} groups and parameters (the ceiling)"
                 ));
             }
-            let nchars = b[index] as i8;
-            if nchars == i8::MIN {
-                return Err(format!("a name length of -128 at parameter byte {}", 512 + index));
-            }
             let n = nchars.unsigned_abs() as usize;
-            let name = range(b, index + 2, n, "a group or parameter name")?;
-            let mut i = name.end;
-            let off = range(b, i, 2, "a group or parameter offset")?;
-            let next = s.processor.u16([b[off.start], b[off.start + 1]]) as usize + i;
-            i += 2;
+            let at = 512 + index;
+            let name_r = range(b, index + 2, n, &|| format!("the name at parameter byte {at}"))?;
+            let name = String::from_utf8_lossy(&b[name_r.clone()]).trim().to_ascii_uppercase();
+            let off_pos = name_r.end;
+            let off = range(b, off_pos, 2, &|| format!("the entry {name}"))?;
+            let next = s.processor.u16([b[off.start], b[off.start + 1]]) as usize;
+            let mut i = off.end;
             if gid < 0 {
-                let dlen = at(b, i, "a group description length")? as usize;
-                range(b, i + 1, dlen, "a group description")?;
-                s.group_names.push((gid.wrapping_abs(), b[name].to_vec()));
+                let dlen = *b.get(i).ok_or_else(|| format!("group {name} runs past the end of the parameter section"))? as usize;
+                range(b, i + 1, dlen, &|| format!("group {name}'s description"))?;
+                s.groups.push((gid.wrapping_neg(), name));
             } else {
-                let kind = at(b, i, "a parameter type")? as i8;
-                let size = match kind {
-                    -1 | 1 => 1usize,
-                    2 => 2,
-                    4 => 4,
-                    k => return Err(format!("parameter {} has type {k} (expected -1, 1, 2 or 4)", String::from_utf8_lossy(&b[name]))),
+                let what = || format!("parameter {name}");
+                let kind_byte = *b.get(i).ok_or_else(|| format!("{} runs past the end of the parameter section", what()))? as i8;
+                let kind = match kind_byte {
+                    -1 => Kind::Char,
+                    1 => Kind::Byte,
+                    2 => Kind::Int,
+                    4 => Kind::Float,
+                    k => {
+                        return Err(format!("parameter {name} has type {k}: not a C3D type (-1 character, 1 byte, 2 integer, 4 float)"))
+                    }
                 };
-                i += 1;
-                let ndims = at(b, i, "a parameter's dimension count")? as usize;
-                i += 1;
-                let d = range(b, i, ndims, "a parameter's dimensions")?;
-                i = d.end;
-                let mut dims: Vec<u8> = b[d].iter().copied().filter(|&x| x != 0).collect();
-                if kind != -1 {
-                    dims.retain(|&x| x != 1);
-                }
-                if dims.is_empty() {
-                    dims.push(1);
-                }
+                let ndims = *b.get(i + 1).ok_or_else(|| format!("{} runs past the end of the parameter section", what()))? as usize;
+                let d = range(b, i + 2, ndims, &what)?;
+                let dims: Vec<usize> = b[d.clone()].iter().map(|&x| x as usize).collect();
+                // At most 255^7 x 4 bytes: checked against the section's size below.
                 let len = dims
                     .iter()
-                    .try_fold(size, |acc, &x| acc.checked_mul(x as usize))
+                    .try_fold(kind.size(), |acc, &x| acc.checked_mul(x))
                     .filter(|&l| l <= b.len())
-                    .ok_or_else(|| format!("parameter {}'s dimensions exceed the parameter section", String::from_utf8_lossy(&b[name.clone()])))?;
-                let data = range(b, i, len, "a parameter's data")?;
+                    .ok_or_else(|| format!("parameter {name}'s dimensions {dims:?} exceed the parameter section"))?;
+                let data = range(b, d.end, len, &what)?;
                 i = data.end;
-                let dlen = at(b, i, "a parameter description length")? as usize;
-                range(b, i + 1, dlen, "a parameter description")?;
-                s.params.push(Param { group_id: gid, name: b[name].to_ascii_uppercase(), kind, dims, data });
+                let dlen = *b.get(i).ok_or_else(|| format!("{} runs past the end of the parameter section", what()))? as usize;
+                range(b, i + 1, dlen, &|| format!("parameter {name}'s description"))?;
+                s.params.push(Param { group_id: gid, name, kind, dims, data });
             }
-            index = next;
+            if next == 0 {
+                break;
+            }
+            index = off_pos + next;
         }
         Ok(s)
     }
 
-    /// The parameter `c3dio` would file under `group`/`name` (the last one given).
-    fn get(&self, group: &str, name: &str) -> Option<&Param> {
-        // c3dio: group ids map to names (a later group with the same id wins);
-        // missing required groups get the next ids; a parameter whose id names
-        // no group goes into a group named after the id.
-        let mut ids: Vec<(i8, Vec<u8>)> = Vec::new();
-        for (id, n) in &self.group_names {
-            ids.retain(|(i, _)| i != id);
-            ids.push((*id, n.clone()));
-        }
-        let mut max = ids.iter().map(|(i, _)| *i).max().unwrap_or(0);
-        for req in REQUIRED_GROUPS {
-            if !self.group_names.iter().any(|(_, n)| n == req.as_bytes()) {
-                max = max.wrapping_add(1);
-                ids.retain(|(i, _)| *i != max);
-                ids.push((max, req.as_bytes().to_vec()));
+    pub fn processor(&self) -> Processor {
+        self.processor
+    }
+
+    /// The parameter `GROUP:NAME` (the last one given, if a file repeats it).
+    pub fn get(&self, group: &str, name: &str) -> Option<&Param> {
+        let ids: Vec<i8> = self.groups.iter().filter(|(_, n)| n == group).map(|(i, _)| *i).collect();
+        self.params.iter().rev().find(|p| p.name == name && ids.contains(&p.group_id))
+    }
+
+    /// Whether a group of this name exists.
+    pub fn has_group(&self, group: &str) -> bool {
+        self.groups.iter().any(|(_, n)| n == group)
+    }
+
+    fn raw(&self, p: &Param) -> &[u8] {
+        &self.bytes[p.data.clone()]
+    }
+
+    /// The values of a numeric parameter as numbers, whatever its type: bytes
+    /// unsigned, integers signed 16-bit, floats in the processor's format.
+    /// `None` for character data.
+    pub fn numbers(&self, p: &Param) -> Option<Vec<f64>> {
+        let d = self.raw(p);
+        match p.kind {
+            Kind::Char => None,
+            Kind::Byte => Some(d.iter().map(|&x| x as f64).collect()),
+            Kind::Int => Some(d.chunks_exact(2).map(|c| self.processor.i16([c[0], c[1]]) as f64).collect()),
+            Kind::Float => {
+                Some(d.chunks_exact(4).map(|c| self.processor.f32([c[0], c[1], c[2], c[3]]) as f64).collect())
             }
         }
-        self.params.iter().rev().find(|p| {
-            p.name == name.as_bytes()
-                && match ids.iter().find(|(i, _)| *i == p.group_id) {
-                    Some((_, n)) => n == group.as_bytes(),
-                    None => p.group_id.to_string() == group,
-                }
-        })
     }
 
-    fn ints(&self, p: &Param) -> Option<Vec<i16>> {
-        (p.kind == 2).then(|| {
-            self.bytes[p.data.clone()].chunks(2).map(|c| self.processor.i16([c[0], c[1]])).collect()
-        })
-    }
-
-    fn first_float(&self, p: &Param) -> Option<f32> {
-        (p.kind == 4).then(|| {
-            let d = &self.bytes[p.data.clone()];
-            self.processor.f32([d[0], d[1], d[2], d[3]])
-        })
-    }
-
-    /// A frame count as `c3dio` reads `POINT:FRAMES` or `POINT:LONG_FRAMES`.
-    fn frames(&self, p: &Param) -> usize {
-        if let Some(i) = self.ints(p) {
-            i[0] as u16 as usize
-        } else if let Some(f) = self.first_float(p) {
-            f as usize
-        } else {
-            0
+    /// As [`Section::numbers`], with 16-bit integers unsigned (counts, and
+    /// words of the UNSIGNED analog format).
+    pub fn unsigned_numbers(&self, p: &Param) -> Option<Vec<f64>> {
+        if p.kind == Kind::Int {
+            let d = self.raw(p);
+            return Some(d.chunks_exact(2).map(|c| self.processor.u16([c[0], c[1]]) as f64).collect());
         }
+        self.numbers(p)
     }
 
-    /// `TRIAL:ACTUAL_*_FIELD` as `c3dio` reads it (two words, low and high).
-    fn field(&self, group: &str, name: &str) -> Result<Option<usize>, String> {
-        let Some(p) = self.get(group, name) else { return Ok(None) };
-        let v = match self.ints(p) {
-            Some(v) if p.dims.len() == 1 => v,
-            _ => return Err(format!("{group}:{name} is not a list of integers")),
-        };
-        Ok((v.len() == 2).then(|| v[0] as u16 as usize + (v[1] as u16).wrapping_mul(65535) as usize))
+    /// The strings of a character parameter: the first dimension is the
+    /// length of each, the others count them (trailing spaces and NULs removed).
+    pub fn strings(&self, p: &Param) -> Option<Vec<String>> {
+        if p.kind != Kind::Char {
+            return None;
+        }
+        let d = self.raw(p);
+        let width = p.dims.first().copied().unwrap_or(1);
+        if width == 0 {
+            return Some(Vec::new());
+        }
+        Some(
+            d.chunks(width)
+                .map(|c| String::from_utf8_lossy(c).trim_end_matches([' ', '\0']).trim_start().to_string())
+                .collect(),
+        )
     }
+
+    /// A count (`ANALOG:USED`, `POINT:FRAMES`, ...): the first value of a
+    /// numeric parameter of any type, integers read unsigned; a float must be
+    /// a whole non-negative number. `Ok(None)` when the parameter is absent.
+    pub fn count(&self, group: &str, name: &str) -> Result<Option<usize>, String> {
+        let Some(p) = self.get(group, name) else { return Ok(None) };
+        let v = self
+            .unsigned_numbers(p)
+            .ok_or_else(|| format!("{group}:{name} is text, not a number"))?;
+        let x = *v.first().ok_or_else(|| format!("{group}:{name} holds no value"))?;
+        if !(x.is_finite() && x >= 0.0 && x.fract() == 0.0 && x < 1e15) {
+            return Err(format!("{group}:{name} is {x}: not a whole number of at least 0"));
+        }
+        Ok(Some(x as usize))
+    }
+}
+
+/// Header word `w` (1-based).
+fn word(h: &[u8], p: Processor, w: usize) -> u16 {
+    p.u16([h[2 * w - 2], h[2 * w - 1]])
 }
 
 /// Check the header and parameter counts of a C3D file against its size and
 /// the ceilings (see the module docs). `Err` is the reason, naming the field.
 pub fn check(bytes: &[u8]) -> Result<C3dLayout, String> {
+    parse(bytes).map(|(layout, _)| layout)
+}
+
+/// [`check`], also giving the parameter section.
+pub fn parse(bytes: &[u8]) -> Result<(C3dLayout, Section<'_>), String> {
     let len = bytes.len();
     if len < 512 {
         return Err(format!("{len} bytes: shorter than the 512-byte header"));
@@ -284,104 +335,105 @@ pub fn check(bytes: &[u8]) -> Result<C3dLayout, String> {
         0x54 => Processor::Intel,
         0x55 => Processor::Dec,
         0x56 => Processor::Mips,
-        p => return Err(format!("parameter section byte 4 is {p}: not a processor type (84, 85 or 86)")),
+        p => return Err(format!("parameter section byte 4 is {p}: not a processor type (84 Intel, 85 DEC, 86 MIPS)")),
     };
-    let word = |w: usize| processor.u16([h[2 * w - 2], h[2 * w - 1]]);
-    let dblock = word(9) as usize;
+    let w = |n| word(h, processor, n);
+    let dblock = w(9) as usize;
     if dblock <= pblock {
         return Err(format!("header word 9 puts the data at block {dblock}, not after the parameter section (block {pblock})"));
     }
-    let pblocks = dblock - 2;
+    let pblocks = dblock - pblock;
     if pblocks > C3D_MAX_PARAMETER_BLOCKS {
         return Err(format!(
             "header word 9 puts the data at block {dblock}: a parameter section of {pblocks} blocks, more than the ceiling of {C3D_MAX_PARAMETER_BLOCKS}"
         ));
     }
-    if len < 512 * dblock {
+    if len < 512 * (dblock - 1) {
         return Err(format!("header word 9 puts the data at block {dblock}, but the file has {len} bytes"));
     }
-    let section = Section::parse(&bytes[512..512 * (dblock - 1)], processor)?;
-    let data_bytes = len - 512 * (dblock - 1);
+    let section = Section::parse(&bytes[512 * (pblock - 1)..512 * (dblock - 1)], processor)?;
+    let data_start = 512 * (dblock - 1);
+    let data_bytes = len - data_start;
 
-    // Header counts.
-    let markers = word(2) as usize;
-    let spf = word(3) as usize;
-    let (first, last) = (word(4), word(5));
+    let points = w(2) as usize;
+    let spf = w(3) as usize;
+    let (first, last) = (w(4) as usize, w(5) as usize);
     let scale = processor.f32([h[12], h[13], h[14], h[15]]);
-    let float = scale <= 0.0;
-    let spc = word(10) as usize;
-    // c3dio's header grid: (last - first + 1) frames in 16-bit arithmetic;
-    // an empty grid has no columns either.
-    let header_frames = last.wrapping_sub(first).wrapping_add(1) as usize;
-    let points = if header_frames == 0 { 0 } else { markers };
-    let (point_bytes, sample_bytes) = if float { (16, 4) } else { (8, 2) };
-    let header_point_samples = header_frames * points;
-    if header_point_samples > C3D_MAX_POINT_SAMPLES || header_point_samples * point_bytes > data_bytes {
-        return Err(format!(
-            "header declares {header_frames} frames (words 4-5: first {first}, last {last}) x {points} points (word 2) x {point_bytes} bytes = {} bytes of point data, but the file has {data_bytes} bytes of data{}",
-            header_point_samples * point_bytes,
-            if header_point_samples > C3D_MAX_POINT_SAMPLES { format!(" (and the ceiling is {C3D_MAX_POINT_SAMPLES} point samples)") } else { String::new() }
-        ));
-    }
+    let float_data = scale < 0.0;
+    let spc = w(10) as usize;
 
-    // ANALOG:USED, as c3dio requires it: one integer.
-    let used = match section.get("ANALOG", "USED") {
+    // ANALOG:USED in any numeric type; where absent, as the standard defines
+    // it from the header (word 3 / word 10).
+    let used = match section.count("ANALOG", "USED")? {
+        Some(u) => u,
+        None if spc > 0 => spf / spc,
         None => 0,
-        Some(p) => match section.ints(p) {
-            Some(v) if v.len() == 1 => v[0] as u16 as usize,
-            _ => return Err("ANALOG:USED is not one integer".into()),
-        },
     };
     if used == 0 {
-        return Err("no analog channels (ANALOG:USED is 0)".into());
-    }
-    // c3dio reserves room for EVENT:USED events (a negative count read as a huge one).
-    if let Some(v) = section.get("EVENT", "USED").and_then(|p| section.ints(p)) {
-        if v.len() == 1 && v[0] < 0 {
-            return Err(format!("EVENT:USED is {}: negative", v[0]));
-        }
+        return Err(
+            "ANALOG:USED is 0: the file holds no analog channels, and legforce reads its EMG and force from analog channels"
+                .into(),
+        );
     }
     if used > MAX_CHANNELS {
         return Err(format!("ANALOG:USED is {used}: more than the ceiling of {MAX_CHANNELS} channels"));
     }
     if spc == 0 || spf != used * spc {
         return Err(format!(
-            "header word 3 declares {spf} analog samples per frame, but ANALOG:USED {used} x {spc} samples per channel per frame (word 10) = {}",
+            "header word 3 declares {spf} analog samples per frame, but ANALOG:USED {used} x {spc} samples per channel per frame (word 10) = {}: the two must agree to locate the samples in a frame",
             used * spc
         ));
     }
+    let (point_bytes, sample_bytes) = if float_data { (16, 4) } else { (8, 2) };
     let bytes_per_frame = points * point_bytes + spf * sample_bytes;
 
-    // The frames c3dio reads: POINT:FRAMES (0 when absent), replaced by the
-    // trial fields' span where both are given, raised to POINT:LONG_FRAMES.
-    let mut frames = section.get("POINT", "FRAMES").map_or(0, |p| section.frames(p));
-    let mut what = "POINT:FRAMES".to_string();
-    let end = section.field("TRIAL", "ACTUAL_END_FIELD")?;
-    let start = section.field("TRIAL", "ACTUAL_START_FIELD")?;
-    if let (Some(s), Some(e)) = (start, end) {
-        let span = e.checked_sub(s).map(|d| d + 1).ok_or_else(|| {
-            format!("TRIAL:ACTUAL_END_FIELD {e} is before TRIAL:ACTUAL_START_FIELD {s}")
-        })?;
-        if span != frames {
-            frames = span;
-            what = format!("TRIAL:ACTUAL_START_FIELD {s} to ACTUAL_END_FIELD {e}");
+    // Frames: the header's range; beyond 65535 frames (a saturated header)
+    // the parameters that can count them.
+    let header_frames = if last >= first { last - first + 1 } else { 0 };
+    let mut frames = header_frames;
+    let mut frames_from = format!("the header (words 4-5: first frame {first}, last {last})");
+    if last == 65535 || header_frames == 0 {
+        let mut long = Vec::new();
+        if let Some(n) = section.count("POINT", "FRAMES")? {
+            long.push((n, "POINT:FRAMES".to_string()));
         }
-    }
-    if let Some(p) = section.get("POINT", "LONG_FRAMES") {
-        let long = match section.ints(p) {
-            Some(v) => v[0] as u16 as usize,
-            None => section.first_float(p).map_or(0, |f| f as usize),
+        if let Some(n) = section.count("POINT", "LONG_FRAMES")? {
+            long.push((n, "POINT:LONG_FRAMES".to_string()));
+        }
+        let field = |name: &str| -> Option<usize> {
+            let p = section.get("TRIAL", name)?;
+            let v = section.unsigned_numbers(p)?;
+            // c3d.org: low word + high word x 65535.
+            (v.len() >= 2).then(|| v[0] as usize + v[1] as usize * 65535)
         };
-        if long > frames {
-            frames = long;
-            what = "POINT:LONG_FRAMES".into();
+        if let (Some(s), Some(e)) = (field("ACTUAL_START_FIELD"), field("ACTUAL_END_FIELD")) {
+            if e >= s {
+                long.push((e - s + 1, format!("TRIAL:ACTUAL_START_FIELD {s} to ACTUAL_END_FIELD {e}")));
+            }
+        }
+        if let Some((n, from)) = long.into_iter().max_by_key(|(n, _)| *n) {
+            if n > frames {
+                frames = n;
+                frames_from = from;
+            }
         }
     }
+    let point_samples = frames.saturating_mul(points);
     let declared = frames.checked_mul(bytes_per_frame);
-    if declared.is_none_or(|d| d > data_bytes) {
+    if point_samples > C3D_MAX_POINT_SAMPLES || declared.is_none_or(|d| d > data_bytes) {
+        // "header declares N frames (words 4-5: ...)" or "POINT:FRAMES declares N frames".
+        let who = match frames_from.strip_prefix("the header ") {
+            Some(words) => format!("header declares {frames} frames {words}"),
+            None => format!("{frames_from} declares {frames} frames"),
+        };
         return Err(format!(
-            "{what} declares {frames} frames x ({points} points x {point_bytes} bytes + {used} analog channels x {spc} samples x {sample_bytes} bytes) = {} bytes, but the file has {data_bytes} bytes of data",
-            declared.map_or("more than 2^64".to_string(), |d| d.to_string())
+            "{who} x ({points} points (word 2) x {point_bytes} bytes + {spf} analog samples (word 3) x {sample_bytes} bytes) = {} bytes, but the file has {data_bytes} bytes of data{}",
+            declared.map_or("more than 2^64".to_string(), |d| d.to_string()),
+            if point_samples > C3D_MAX_POINT_SAMPLES {
+                format!(" (and the ceiling is {C3D_MAX_POINT_SAMPLES} point samples)")
+            } else {
+                String::new()
+            }
         ));
     }
     let samples_per_channel = frames * spc;
@@ -391,13 +443,23 @@ pub fn check(bytes: &[u8]) -> Result<C3dLayout, String> {
             samples_per_channel * used
         ));
     }
-    Ok(C3dLayout {
-        points,
-        analog_channels: used,
-        samples_per_channel_per_frame: spc,
-        frames,
-        bytes_per_frame,
-        data_bytes,
-        samples_per_channel,
-    })
+    if samples_per_channel == 0 {
+        return Err(format!("{frames_from}: no frames, so no analog samples"));
+    }
+    Ok((
+        C3dLayout {
+            points,
+            analog_channels: used,
+            samples_per_channel_per_frame: spc,
+            frames,
+            frames_from,
+            bytes_per_frame,
+            data_bytes,
+            samples_per_channel,
+            float_data,
+            processor,
+            data_start,
+        },
+        section,
+    ))
 }

@@ -3,13 +3,11 @@
 //! Both give a [`Recording`]: labels, one sample rate, channel-major samples
 //! in SI units as recorded (EMG in volts, force in newtons).
 //!
-//! * **C3D** (read with the `c3dio` crate): analog channels only; files
-//!   without marker data are fine. Labels are `ANALOG:LABELS` with the
-//!   standard's space padding removed; the rate is `ANALOG:RATE`; values are
-//!   `(stored - ANALOG:OFFSET) * ANALOG:SCALE * ANALOG:GEN_SCALE`, for integer
-//!   and floating-point files alike. For integer files with
-//!   `ANALOG:FORMAT = UNSIGNED`, `c3dio` 0.8 reads the stored words as signed;
-//!   [`unsigned_fix`] undoes that for words at or above 32768.
+//! * **C3D** (read by legforce itself, [`super::c3d`]): analog channels
+//!   only; files without marker data are fine. Labels are `ANALOG:LABELS`
+//!   with the standard's space padding removed; the rate is `ANALOG:RATE`;
+//!   values are `(stored - ANALOG:OFFSET) * ANALOG:SCALE * ANALOG:GEN_SCALE`,
+//!   for integer and floating-point files alike, signed or unsigned.
 //! * **CSV**: a header row whose first column is `time_s`, then one column per
 //!   label; comma-separated; one row per sample. The sample rate is
 //!   `(n - 1) / (t_last - t_first)`, and every step must be within 1 % of the
@@ -19,7 +17,7 @@
 //! at most [`MAX_CHANNELS`] channels and [`MAX_RECORDING_SAMPLES`] samples
 //! (channels x samples per channel) per recording. C3D files go through
 //! [`super::c3d_check::check`] (header and parameter counts against the file's
-//! size and these ceilings) before `c3dio` reads them; CSV rows are counted as
+//! size and these ceilings) before any sample is decoded; CSV rows are counted as
 //! they are read and the reader stops at the ceiling.
 
 use sha2::{Digest, Sha256};
@@ -66,6 +64,9 @@ pub struct Recording {
     /// padding removed); empty for CSV and in-memory data. Not converted:
     /// only reported in `notes` when the force channel is not in N.
     pub units: Vec<String>,
+    /// What the reader assumed where the file left a choice (C3D: e.g. an
+    /// `ANALOG:OFFSET` read as unsigned); carried into the session's `notes`.
+    pub notes: Vec<String>,
 }
 
 /// Why a file could not be read as a recording (the caller adds the file name).
@@ -106,6 +107,7 @@ impl Recording {
             labels,
             channels,
             units: Vec::new(),
+            notes: Vec::new(),
         }
     }
 
@@ -132,83 +134,17 @@ impl Recording {
     }
 }
 
-/// Correct a value that `c3dio` read from an UNSIGNED integer word as if it
-/// were signed: `v = (w_i16 - offset) * sg` where the file meant
-/// `(w_u16 - offset) * sg`. Words at or above 32768 read as negative `w_i16`;
-/// they get `65536 * sg` added.
-pub fn unsigned_fix(v: f64, sg: f64, offset: f64) -> f64 {
-    if sg == 0.0 {
-        return v;
-    }
-    let word = (v / sg + offset).round();
-    if word < 0.0 {
-        v + 65536.0 * sg
-    } else {
-        v
-    }
-}
-
-/// Parse a C3D file's analog channels.
+/// Parse a C3D file's analog channels ([`super::c3d::read_analog`]).
 pub fn read_c3d_bytes(file: &str, bytes: &[u8]) -> Result<Recording, ReadError> {
-    // Every count that sizes a c3dio buffer is checked first (c3d_check): an
-    // allocation failure would abort the process, which catch_unwind cannot catch.
-    // c3dio can still panic on some malformed files; treat that as a parse error.
-    let parsed = std::panic::catch_unwind(|| {
-        super::c3d_check::check(bytes)?;
-        c3dio::C3d::from_bytes(bytes).map_err(|e| format!("{e:?}"))
-    })
-    .map_err(|_| ReadError::C3d("malformed file (reader panicked)".into()))?
-    .map_err(ReadError::C3d)?;
-    let a = &parsed.analog;
-    let ncols = a.analog.cols();
-    if ncols == 0 {
-        return Err(ReadError::C3d(
-            "no analog channels (ANALOG:USED is 0)".into(),
-        ));
-    }
-    if a.labels.len() < ncols {
-        return Err(ReadError::C3d(format!(
-            "ANALOG:LABELS has {} entries for {ncols} channels",
-            a.labels.len()
-        )));
-    }
-    let rate = a.rate as f64;
-    if !(rate.is_finite() && rate > 0.0) {
-        return Err(ReadError::C3d(format!("ANALOG:RATE is {rate}")));
-    }
-    let mut channels: Vec<Vec<f64>> = (0..ncols)
-        .map(|c| a.analog.iter_col(c).copied().collect())
-        .collect();
-    if let (c3dio::AnalogOffset::Unsigned(off), c3dio::DataFormat::Integer) =
-        (&a.offset, &parsed.points.format)
-    {
-        for (c, ch) in channels.iter_mut().enumerate() {
-            let sg = a.scales[c] as f64 * a.gen_scale as f64;
-            let o = off[c] as f64;
-            for v in ch.iter_mut() {
-                *v = unsigned_fix(*v, sg, o);
-            }
-        }
-    }
-    let labels = a.labels[..ncols]
-        .iter()
-        .map(|l| l.trim().to_string())
-        .collect();
-    let units = if a.units.len() >= ncols {
-        a.units[..ncols]
-            .iter()
-            .map(|u| u.trim().to_string())
-            .collect()
-    } else {
-        Vec::new()
-    };
+    let a = super::c3d::read_analog(bytes).map_err(ReadError::C3d)?;
     Ok(Recording {
         file: file.to_string(),
         sha256: sha256_hex(bytes),
-        sample_rate: rate,
-        labels,
-        channels,
-        units,
+        sample_rate: a.rate,
+        labels: a.labels,
+        channels: a.channels,
+        units: a.units,
+        notes: a.notes,
     })
 }
 
@@ -314,6 +250,7 @@ pub fn read_csv_bytes(file: &str, bytes: &[u8]) -> Result<Recording, ReadError> 
         labels,
         channels,
         units: Vec::new(),
+        notes: Vec::new(),
     })
 }
 
@@ -424,17 +361,6 @@ mod tests {
             }
             other => panic!("{:?}", other.map(|r| r.len())),
         }
-    }
-
-    #[test]
-    fn unsigned_words_above_32767_are_restored() {
-        // word 40000 read as i16 = -25536; offset 2048; scale 1e-3.
-        let sg = 1e-3;
-        let read = (-25536.0 - 2048.0) * sg;
-        let fixed = unsigned_fix(read, sg, 2048.0);
-        assert!((fixed - (40000.0 - 2048.0) * sg).abs() < 1e-9);
-        let ok = (1000.0 - 2048.0) * sg;
-        assert_eq!(unsigned_fix(ok, sg, 2048.0), ok);
     }
 
     #[test]

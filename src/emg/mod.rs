@@ -36,6 +36,7 @@
 //! in memory). Every stage is linear in the samples, so the cost of a session
 //! is bounded by these ceilings (docs/service.md, "Limits and budgets").
 
+pub mod c3d;
 pub mod c3d_check;
 pub mod filter;
 pub mod io;
