@@ -230,3 +230,95 @@ fn unreadable_files_are_named() {
     expect(e, &["absent.csv", "cannot read"]);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Issue 16: "clipped" means a pile-up at a rail. A coarsely quantized EMG
+/// channel (7 ADC codes) sits on its extremes less often than on the codes
+/// next to them: it passes, with a note that names it as coarse.
+#[test]
+fn coarse_quantization_is_a_note_not_clipping() {
+    let mut r = good("coarse.csv", 11);
+    set(&mut r, "EMG2", |x| {
+        let step = x.iter().fold(0.0f64, |m, v| m.max(v.abs())) / 3.0;
+        x.iter_mut().for_each(|v| *v = (*v / step).round() * step);
+    });
+    let k = r.labels.iter().position(|l| l == "EMG2").unwrap();
+    let rails = legforce::emg::signal::rails(&r.channels[k]);
+    assert!(rails.iter().all(|r| r.ratio() < 1.0), "{rails:?}");
+    let out = one(r).unwrap();
+    assert!(
+        out.notes.iter().any(|n| n.contains("EMG2 (LG) is coarsely quantized: 7 distinct values")),
+        "{:?}",
+        out.notes
+    );
+}
+
+/// EMG units: V, mV and uV give the same session; anything else is refused.
+#[test]
+fn emg_units_are_converted_or_refused() {
+    let volts = one(good("u.csv", 12)).unwrap();
+    for (unit, k) in [("mV", 1e3), ("uV", 1e6), ("µV", 1e6), ("V", 1.0)] {
+        let mut r = good("u.csv", 12);
+        r.units = vec![String::new(); 13];
+        for c in 0..12 {
+            r.units[c] = unit.to_string();
+            r.channels[c].iter_mut().for_each(|v| *v *= k);
+        }
+        let out = one(r).unwrap();
+        for (m, a) in out.trials[0].activation.iter() {
+            assert_eq!(*a, 1.0, "{unit} {m}");
+        }
+        assert_eq!(out.trials[0].force_n, volts.trials[0].force_n);
+        if k != 1.0 {
+            assert!(out.notes.iter().any(|n| n.contains(&format!("EMG1 (MG) is in {unit}; converted to V"))), "{:?}", out.notes);
+        }
+    }
+    let mut r = good("n.csv", 12);
+    r.units = vec![String::new(); 13];
+    r.units[6] = "N".into();
+    let e = expect(one(r).unwrap_err(), &["n.csv", "EMG7", "VM", "is in \"N\"", "V, mV or uV"]);
+    assert!(matches!(e, EmgError::EmgUnit { .. }));
+    // A force channel in kN is converted to N.
+    let mut r = good("k.csv", 12);
+    r.units = vec![String::new(); 13];
+    r.units[12] = "kN".into();
+    set(&mut r, "Fx", |x| x.iter_mut().for_each(|v| *v /= 1000.0));
+    let out = one(r).unwrap();
+    assert!((out.trials[0].force_n - 700.0).abs() < 1e-9);
+}
+
+/// Issue 16: a noise-only force plate (peak 1.66 N) produced a full session.
+/// Its force channel is now refused, naming it, for each reason in turn.
+#[test]
+fn implausible_force_channels_are_refused() {
+    let noise = |seed: u64, sd: f64, offset: f64| -> Vec<f64> {
+        let mut rng = Rng::new(seed);
+        (0..8000)
+            .map(|_| {
+                // Sum of 12 uniforms: near-Gaussian, unit variance.
+                let g: f64 = (0..12).map(|_| rng.uniform()).sum::<f64>() - 6.0;
+                offset + sd * g
+            })
+            .collect()
+    };
+    // A zeroed plate, noise only: peak about 1.7 N.
+    let mut r = good("plate.csv", 13);
+    set(&mut r, "Fx", |x| *x = noise(1, 0.4, 0.0));
+    let e = one(r).unwrap_err();
+    let e = expect(e, &["plate.csv", "Fx", "force", "not a plausible force", "below the 10 N minimum"]);
+    assert!(matches!(e, EmgError::ImplausibleForce { .. }));
+    // An unzeroed plate, noise on a 200 N offset: its rise is noise.
+    let mut r = good("offset.csv", 13);
+    set(&mut r, "Fx", |x| *x = noise(2, 0.4, 200.0));
+    expect(one(r).unwrap_err(), &["offset.csv", "Fx", "times its noise floor", "a force, not noise"]);
+    // Raw EMG mapped as force: bursts, not a held force.
+    let mut r = good("emg_as_force.csv", 13);
+    let k = r.labels.iter().position(|l| l == "EMG12").unwrap();
+    let emg: Vec<f64> = r.channels[k].iter().map(|v| v * 1e6).collect();
+    set(&mut r, "Fx", |x| *x = emg.clone());
+    expect(one(r).unwrap_err(), &["emg_as_force.csv", "Fx", "not a plausible force"]);
+    // The same noise on the designed 700 N hold passes.
+    let mut r = good("real.csv", 13);
+    let n = noise(3, 2.0, 0.0);
+    set(&mut r, "Fx", |x| x.iter_mut().zip(&n).for_each(|(v, e)| *v += e));
+    one(r).unwrap();
+}

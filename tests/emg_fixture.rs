@@ -97,7 +97,7 @@ fn c3d_and_csv_process_to_the_same_result() {
     assert!(a.band.lowered && (a.band.hi_hz - 450.0).abs() < 1e-9);
     assert!((a.force - b.force).abs() < 1e-6 * a.force);
     for m in Muscle::ALL {
-        let (x, y) = (a.emg.get(m), b.emg.get(m));
+        let (x, y) = (a.emg.get(m).unwrap(), b.emg.get(m).unwrap());
         assert!((x - y).abs() < 1e-6 * x, "{m}: {x} vs {y}");
     }
 

@@ -86,7 +86,7 @@ fn check_session(fs: f64, seed: u64) {
             let w = &x[lv.window.start..=lv.window.end];
             let design_rms = (w.iter().map(|v| v * v).sum::<f64>() / w.len() as f64).sqrt();
             let want = design_rms * filtered_rms(&tones[m.index()], fs);
-            let got = lv.emg.get(m);
+            let got = *lv.emg.get(m).unwrap();
             worst_raw = worst_raw.max((got / want - 1.0).abs());
             assert!(
                 (got / want - 1.0).abs() < 0.02,
@@ -131,7 +131,7 @@ fn check_session(fs: f64, seed: u64) {
         );
         for m in Muscle::ALL {
             let want = des.avg[ti][m.index()] / max[m.index()];
-            let got = *trial.activation.get(m);
+            let got = *trial.activation.get(m).unwrap();
             worst = worst.max((got - want).abs() / want);
             assert!(
                 (got - want).abs() <= 0.02 * want,
@@ -145,12 +145,12 @@ fn check_session(fs: f64, seed: u64) {
         100.0 * worst
     );
     for m in Muscle::ALL {
-        let cm = out.channel_max.get(m);
+        let cm = out.channel_max.get(m).unwrap();
         assert_eq!(cm.activation, 1.0);
         assert_eq!(cm.test.as_str(), PLAN[arg[m.index()]].0, "{m}");
         let t = out.trials.iter().find(|t| t.test == cm.test).unwrap();
-        assert_eq!(*t.activation.get(m), 1.0);
-        assert!(out.trials.iter().all(|t| *t.activation.get(m) <= 1.0));
+        assert_eq!(*t.activation.get(m).unwrap(), 1.0);
+        assert!(out.trials.iter().all(|t| *t.activation.get(m).unwrap() <= 1.0));
     }
     assert_eq!(out.sources.len(), recs.len());
     // knee_flexion pulls negative: one note per recording of it.

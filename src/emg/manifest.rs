@@ -78,6 +78,88 @@ impl<'de, T: Deserialize<'de>> Deserialize<'de> for MuscleMap<T> {
     }
 }
 
+/// Values for the muscles a session recorded: any subset of the twelve (a
+/// 4- or 6-channel EMG system records some of them). Serialized as a JSON
+/// object of the present muscles in the study's order; a session of all
+/// twelve serializes exactly as a [`MuscleMap`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct MuscleSubset<T>(pub [Option<T>; 12]);
+
+impl<T> Default for MuscleSubset<T> {
+    fn default() -> Self {
+        MuscleSubset(Default::default())
+    }
+}
+
+impl<T> MuscleSubset<T> {
+    pub fn get(&self, m: Muscle) -> Option<&T> {
+        self.0[m.index()].as_ref()
+    }
+    /// The present muscles, in the study's order.
+    pub fn iter(&self) -> impl Iterator<Item = (Muscle, &T)> {
+        Muscle::ALL.iter().copied().zip(self.0.iter()).filter_map(|(m, v)| v.as_ref().map(|v| (m, v)))
+    }
+    /// The muscles without a value, in the study's order.
+    pub fn missing(&self) -> impl Iterator<Item = Muscle> + '_ {
+        Muscle::ALL.iter().copied().filter(|m| self.0[m.index()].is_none())
+    }
+    pub fn len(&self) -> usize {
+        self.0.iter().filter(|v| v.is_some()).count()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// The same muscles, other values.
+    pub fn map<U>(&self, mut f: impl FnMut(Muscle, &T) -> U) -> MuscleSubset<U> {
+        let mut out = MuscleSubset::default();
+        for (m, v) in self.iter() {
+            out.0[m.index()] = Some(f(m, v));
+        }
+        out
+    }
+}
+
+impl<T> From<MuscleMap<T>> for MuscleSubset<T> {
+    fn from(m: MuscleMap<T>) -> Self {
+        MuscleSubset(m.0.map(Some))
+    }
+}
+
+impl<T: Serialize> Serialize for MuscleSubset<T> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut map = s.serialize_map(Some(self.len()))?;
+        for (m, v) in self.iter() {
+            map.serialize_entry(m.as_str(), v)?;
+        }
+        map.end()
+    }
+}
+
+impl<'de, T: Deserialize<'de>> Deserialize<'de> for MuscleSubset<T> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V<T>(std::marker::PhantomData<T>);
+        impl<'de, T: Deserialize<'de>> Visitor<'de> for V<T> {
+            type Value = MuscleSubset<T>;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("an object with an entry per recorded muscle (of MG ... GMAX)")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut a: A) -> Result<Self::Value, A::Error> {
+                let mut out = MuscleSubset::default();
+                while let Some(k) = a.next_key::<String>()? {
+                    let m: Muscle = k
+                        .parse()
+                        .map_err(|_| de::Error::custom(format!("unknown muscle {k:?}")))?;
+                    if out.0[m.index()].replace(a.next_value()?).is_some() {
+                        return Err(de::Error::custom(format!("duplicate muscle {k}")));
+                    }
+                }
+                Ok(out)
+            }
+        }
+        d.deserialize_map(V(std::marker::PhantomData))
+    }
+}
+
 /// What a manifest channel label stands for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ChannelRole {
@@ -121,8 +203,9 @@ pub struct Manifest {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ValidManifest {
     pub session_date: String,
-    /// Analog label for each muscle, in study order.
-    pub emg_labels: MuscleMap<String>,
+    /// Analog label of each recorded muscle (any subset of the twelve, at
+    /// least one), in study order.
+    pub emg_labels: MuscleSubset<String>,
     /// Analog label of the force channel.
     pub force_label: String,
     /// Recordings in manifest order, with parsed test names.
@@ -207,13 +290,14 @@ impl Manifest {
         let force_label = force.ok_or_else(|| {
             ManifestProblem::General("no channel is mapped to \"force\"".to_string())
         })?;
-        let mut labels = Vec::with_capacity(12);
-        for (m, l) in Muscle::ALL.iter().zip(emg) {
-            labels.push(l.ok_or_else(|| {
-                ManifestProblem::General(format!("no channel is mapped to muscle {m}"))
-            })?);
+        // Any subset of the twelve: the muscles without a channel are reported
+        // by the session and left to the tuning's fallback rules.
+        let emg_labels = MuscleSubset(emg);
+        if emg_labels.is_empty() {
+            return Err(ManifestProblem::General(
+                "no channel is mapped to a muscle (map at least one of MG LG SOL TA RF VL VM AL BFLH BFSH GMED GMAX)".to_string(),
+            ));
         }
-        let emg_labels = MuscleMap(labels.try_into().expect("twelve labels"));
 
         if self.recordings.is_empty() {
             return Err(ManifestProblem::General("no recordings".to_string()));
@@ -278,7 +362,7 @@ mod tests {
     fn brief_example_validates() {
         let v = example().validate().unwrap();
         assert_eq!(v.force_label, "Fx");
-        assert_eq!(v.emg_labels.get(Muscle::GMAX), "EMG12");
+        assert_eq!(v.emg_labels.get(Muscle::GMAX).unwrap(), "EMG12");
         assert_eq!(v.recordings[1].test.as_str(), "one_foot_braking_max_90");
     }
 
@@ -322,10 +406,31 @@ mod tests {
     }
 
     #[test]
-    fn channel_mapping_problems() {
+    fn a_subset_of_the_muscles_is_a_valid_mapping() {
         let mut m = example();
-        m.channels.remove("EMG3");
-        assert!(matches!(m.validate(), Err(ManifestProblem::General(s)) if s.contains("SOL")));
+        m.channels.retain(|l, _| ["EMG5", "EMG6", "EMG9", "EMG4", "Fx"].contains(&l.as_str()));
+        let v = m.validate().unwrap();
+        assert_eq!(v.emg_labels.iter().map(|(m, l)| format!("{m}={l}")).collect::<Vec<_>>(), ["TA=EMG4", "RF=EMG5", "VL=EMG6", "BFLH=EMG9"]);
+        assert_eq!(v.emg_labels.missing().count(), 8);
+        m.channels.retain(|l, _| l == "Fx");
+        assert!(matches!(m.validate(), Err(ManifestProblem::General(s)) if s.contains("no channel is mapped to a muscle")));
+    }
+
+    #[test]
+    fn muscle_subsets_serialize_present_muscles_only() {
+        let mut s = MuscleSubset::<f64>::default();
+        s.0[Muscle::VL.index()] = Some(0.5);
+        s.0[Muscle::MG.index()] = Some(1.0);
+        let j = serde_json::to_string(&s).unwrap();
+        assert_eq!(j, r#"{"MG":1.0,"VL":0.5}"#);
+        assert_eq!(serde_json::from_str::<MuscleSubset<f64>>(&j).unwrap(), s);
+        let full = MuscleSubset::from(MuscleMap([0.5f64; 12]));
+        assert_eq!(serde_json::to_string(&full).unwrap(), serde_json::to_string(&MuscleMap([0.5f64; 12])).unwrap());
+        assert!(serde_json::from_str::<MuscleSubset<f64>>(r#"{"XX":1}"#).is_err());
+    }
+
+    #[test]
+    fn channel_mapping_problems() {
         let mut m = example();
         m.channels.insert("EMG13".into(), "MG".into());
         assert!(m.validate().is_err());

@@ -4,11 +4,17 @@
 //! Per recording:
 //! 1. checks on every mapped channel: finite samples, not flat (fewer than
 //!    [`signal::FLAT_MIN_DISTINCT`] = 4 distinct values), and for EMG channels
-//!    not clipped: at the channel's own maximum or minimum value (a rail),
-//!    neither a run of consecutive samples lasting 5 ms (at least 3 samples)
-//!    nor, in all, 0.1 % of the samples (at least 10) ([`signal::clipped`]).
-//!    The force channel is not checked for clipping (a clean plateau would
-//!    look clipped);
+//!    a unit of V, mV or uV (converted to V; none given: V) and not clipped: a
+//!    pile-up of samples at the channel's maximum or minimum value (a rail),
+//!    at least [`signal::CLIP_PILEUP_RATIO`] times the most at any of the 3
+//!    nearest values and at least 0.1 % of the samples (at least 10)
+//!    ([`signal::clipped`]); a channel of fewer than
+//!    [`signal::COARSE_DISTINCT`] distinct values is noted as coarsely
+//!    quantized. The force channel is not checked for clipping (a clean
+//!    plateau would look clipped) but for plausibility after step 4
+//!    ([`signal::check_force`]: a peak of at least 10 N, a rise of at least
+//!    10 noise floors over its resting level, a hold-window mean of at least
+//!    half its peak);
 //! 2. zero-phase Butterworth band-pass 10-500 Hz: a 4th-order band-pass (a
 //!    2nd-order prototype, two second-order sections) run forward and backward
 //!    (effective 8th order, magnitude `|H|^2`), designed by bilinear transform
@@ -24,7 +30,9 @@
 //!    and `force_N` is the absolute value of its window mean.
 //!
 //! Per session: repetitions of a test averaged; each channel divided by its
-//! largest test average, so each channel's maximum is exactly 1.0. Tests are
+//! largest test average, so each channel's maximum is exactly 1.0. A manifest
+//! may map any subset of the 12 study channels (at least one): the others are
+//! absent from `activation` and `channel_max`, and `notes` names them. Tests are
 //! reported in the fixed order of [`TestName::all`]. Processing is
 //! all-or-nothing: any bad recording fails the whole session.
 //!
@@ -49,7 +57,8 @@ use serde::{Deserialize, Serialize};
 
 pub use io::Recording;
 pub use manifest::{
-    ChannelRole, Manifest, Muscle, MuscleMap, RecordingEntry, TestName, ValidManifest,
+    ChannelRole, Manifest, Muscle, MuscleMap, MuscleSubset, RecordingEntry, TestName,
+    ValidManifest,
 };
 pub use signal::{Band, HoldWindow};
 
@@ -142,18 +151,31 @@ pub enum EmgError {
         label: String,
         name: String,
     },
-    #[error("{file}: channel {label} ({name}): clipped at its {rail} value {value}: {count} samples there, longest run {run} from sample {start} (limits: {count_limit} samples or a run of {run_limit})")]
+    #[error("{file}: channel {label} ({name}): clipped at its {rail} value {value}: {count} samples there, {ratio:.1} times the most at any of its {} nearest values ({neighbours}); a saturating amplifier piles samples on its rail (limits: {count_limit} samples and {} times the neighbours)", signal::CLIP_NEIGHBOURS, signal::CLIP_PILEUP_RATIO)]
     Clipped {
         file: String,
         label: String,
         name: String,
         count: u32,
-        run: u32,
-        start: u32,
+        neighbours: u32,
+        ratio: f64,
         rail: Rail,
         value: f64,
-        run_limit: u32,
         count_limit: u32,
+    },
+    #[error("{file}: channel {label} ({name}) is in {unit:?}: an EMG channel must be in V, mV or uV")]
+    EmgUnit {
+        file: String,
+        label: String,
+        name: String,
+        unit: String,
+    },
+    #[error("{file}: channel {label} ({name}) is not a plausible force: {reason}")]
+    ImplausibleForce {
+        file: String,
+        label: String,
+        name: String,
+        reason: String,
     },
     #[error("{file}: channel {label} ({name}): recording of {samples} samples is shorter than the {needed}-sample hold window")]
     TooShort {
@@ -205,8 +227,8 @@ pub struct TrialResult {
     /// Hold-window mean force (N), absolute value, averaged over repetitions.
     #[serde(rename = "force_N")]
     pub force_n: f64,
-    /// Normalized activation, 0..=1, per muscle.
-    pub activation: MuscleMap<f64>,
+    /// Normalized activation, 0..=1, per recorded muscle.
+    pub activation: MuscleSubset<f64>,
 }
 
 /// The test where a channel reached its session maximum.
@@ -229,7 +251,8 @@ pub struct Source {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ProcessedSession {
     pub trials: Vec<TrialResult>,
-    pub channel_max: MuscleMap<ChannelMax>,
+    /// Per recorded muscle (all twelve, or the subset the manifest maps).
+    pub channel_max: MuscleSubset<ChannelMax>,
     pub sources: Vec<Source>,
     pub notes: Vec<String>,
 }
@@ -237,12 +260,21 @@ pub struct ProcessedSession {
 /// What one recording yields before session averaging (un-normalized).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RecordingLevels {
-    /// Hold-window mean of each RMS envelope, in the channel's units (V).
-    pub emg: MuscleMap<f64>,
-    /// Hold-window mean force, absolute value (N).
+    /// Hold-window mean of each RMS envelope, in V (converted from the
+    /// channel's mV or uV), for the mapped muscles.
+    pub emg: MuscleSubset<f64>,
+    /// Hold-window mean force, absolute value (N, converted from kN; in the
+    /// channel's own unit when that is not a force unit, with a note).
     pub force: f64,
     pub window: HoldWindow,
     pub band: Band,
+    /// What the checks noted (coarse quantization, units), for the session's `notes`.
+    pub notes: Vec<String>,
+}
+
+/// The unit of channel `label` as the file states it ("" if none).
+fn unit_of<'a>(rec: &'a Recording, label: &str) -> &'a str {
+    rec.labels.iter().position(|l| l == label).and_then(|k| rec.units.get(k)).map_or("", String::as_str)
 }
 
 fn find<'a>(rec: &'a Recording, label: &str, role: ChannelRole) -> Result<&'a [f64], EmgError> {
@@ -263,12 +295,14 @@ fn find<'a>(rec: &'a Recording, label: &str, role: ChannelRole) -> Result<&'a [f
     }
 }
 
+/// The checks of one mapped channel; `Ok(Some(note))` for a coarsely
+/// quantized channel.
 fn check_channel(
     rec: &Recording,
     label: &str,
     role: ChannelRole,
     x: &[f64],
-) -> Result<(), EmgError> {
+) -> Result<Option<String>, EmgError> {
     let ctx = || (rec.file.clone(), label.to_string(), role.name().to_string());
     if let Some((index, value)) = signal::first_non_finite(x) {
         let (file, label, name) = ctx();
@@ -285,29 +319,31 @@ fn check_channel(
         return Err(EmgError::Flat { file, label, name });
     }
     if let ChannelRole::Emg(_) = role {
-        let run_limit = signal::clip_run_samples(rec.sample_rate);
         let count_limit = signal::clip_count_samples(x.len());
-        if let Some(c) = signal::clipped(x, run_limit, count_limit) {
+        if let Some(c) = signal::clipped(x, count_limit) {
             let (file, label, name) = ctx();
             return Err(EmgError::Clipped {
                 file,
                 label,
                 name,
                 count: c.count as u32,
-                run: c.len as u32,
-                start: c.start as u32,
-                rail: if c.at_max {
-                    Rail::Maximum
-                } else {
-                    Rail::Minimum
-                },
+                neighbours: c.neighbours as u32,
+                ratio: c.ratio(),
+                rail: if c.at_max { Rail::Maximum } else { Rail::Minimum },
                 value: c.value,
-                run_limit: run_limit as u32,
                 count_limit: count_limit as u32,
             });
         }
     }
-    Ok(())
+    let distinct = signal::distinct_up_to(x, signal::COARSE_DISTINCT);
+    Ok((distinct < signal::COARSE_DISTINCT).then(|| {
+        format!(
+            "{}: channel {label} ({}) is coarsely quantized: {distinct} distinct values (fewer than {}); not clipped (no pile-up at its extremes), but its amplitude resolution is coarse",
+            rec.file,
+            role.name(),
+            signal::COARSE_DISTINCT
+        )
+    }))
 }
 
 /// Band-pass, moving RMS, and hold-window mean of one EMG channel.
@@ -322,7 +358,7 @@ pub fn emg_level(x: &[f64], fs: f64, band: &Band, window: &HoldWindow) -> f64 {
 /// Check and process one recording: hold window, EMG levels, force.
 pub fn process_recording(
     rec: &Recording,
-    emg_labels: &MuscleMap<String>,
+    emg_labels: &MuscleSubset<String>,
     force_label: &str,
 ) -> Result<RecordingLevels, EmgError> {
     let fs = rec.sample_rate;
@@ -330,14 +366,23 @@ pub fn process_recording(
         file: rec.file.clone(),
         rate: fs,
     })?;
+    let mut notes = Vec::new();
     let force = find(rec, force_label, ChannelRole::Force)?;
     let mut emg_x = Vec::with_capacity(12);
     for (m, label) in emg_labels.iter() {
-        emg_x.push(find(rec, label, ChannelRole::Emg(m))?);
+        let x = find(rec, label, ChannelRole::Emg(m))?;
+        let unit = unit_of(rec, label);
+        let to_volts = signal::emg_unit_to_volts(unit).ok_or_else(|| EmgError::EmgUnit {
+            file: rec.file.clone(),
+            label: label.clone(),
+            name: m.to_string(),
+            unit: unit.to_string(),
+        })?;
+        emg_x.push((m, label, x, to_volts));
     }
-    check_channel(rec, force_label, ChannelRole::Force, force)?;
-    for ((m, label), x) in emg_labels.iter().zip(&emg_x) {
-        check_channel(rec, label, ChannelRole::Emg(m), x)?;
+    notes.extend(check_channel(rec, force_label, ChannelRole::Force, force)?);
+    for (m, label, x, _) in &emg_x {
+        notes.extend(check_channel(rec, label, ChannelRole::Emg(*m), x)?);
     }
     let fctx = || {
         (
@@ -369,15 +414,53 @@ pub fn process_recording(
             signal::HoldError::NoForce => EmgError::NoForce { file, label, name },
         }
     })?;
-    let mut levels = [0.0; 12];
-    for (l, x) in levels.iter_mut().zip(&emg_x) {
-        *l = emg_level(x, fs, &band, &window);
+    let funit = unit_of(rec, force_label);
+    let to_newtons = signal::force_unit_to_newtons(funit);
+    signal::check_force(force, &window, to_newtons).map_err(|p| {
+        let (file, label, name) = fctx();
+        let reason = match p {
+            signal::ForceProblem::Weak { peak_n } => format!(
+                "its peak is {peak_n:.3} N, below the {} N minimum of a test or trial",
+                signal::FORCE_MIN_PEAK_N
+            ),
+            signal::ForceProblem::Noise { rise, noise } => format!(
+                "it rises {rise:.4} above its resting level, {:.1} times its noise floor {noise:.4} (at least {} times: a force, not noise)",
+                rise / noise,
+                signal::FORCE_MIN_RISE_OVER_NOISE
+            ),
+            signal::ForceProblem::NotHeld { hold_mean, peak } => format!(
+                "its hold-window mean {hold_mean:.4} is {:.0}% of its peak {peak:.4} (at least {:.0}%: a held force, not a burst)",
+                100.0 * hold_mean / peak,
+                100.0 * signal::FORCE_MIN_HOLD_FRACTION
+            ),
+        };
+        EmgError::ImplausibleForce { file, label, name, reason }
+    })?;
+    if to_newtons.is_none() {
+        notes.push(format!(
+            "{}: force channel {force_label} is in {funit:?}, not N; force_N is in the file's unit",
+            rec.file
+        ));
+    } else if to_newtons != Some(1.0) {
+        notes.push(format!("{}: force channel {force_label} is in {funit}; converted to N", rec.file));
+    }
+    let mut levels = MuscleSubset::default();
+    for (m, label, x, to_volts) in &emg_x {
+        levels.0[m.index()] = Some(emg_level(x, fs, &band, &window) * to_volts);
+        if *to_volts != 1.0 {
+            notes.push(format!(
+                "{}: channel {label} ({m}) is in {}; converted to V",
+                rec.file,
+                unit_of(rec, label)
+            ));
+        }
     }
     Ok(RecordingLevels {
-        emg: MuscleMap(levels),
-        force: signal::window_mean(force, &window).abs(),
+        emg: levels,
+        force: signal::window_mean(force, &window).abs() * to_newtons.unwrap_or(1.0),
         window,
         band,
+        notes,
     })
 }
 
@@ -410,11 +493,20 @@ pub fn process_session_refs(
         });
     }
     let mut notes = Vec::new();
+    let missing: Vec<&str> = valid.emg_labels.missing().map(|m| m.as_str()).collect();
+    if !missing.is_empty() {
+        notes.push(format!(
+            "the manifest maps {} of the 12 study channels; not recorded: {} (absent from activation and channel_max; tuning falls back for groups without channels)",
+            valid.emg_labels.len(),
+            missing.join(", ")
+        ));
+    }
     // Per test: sums of levels, force, count.
     let ntests = TestName::all().count();
     let mut sums = vec![([0.0f64; 12], 0.0f64, 0usize); ntests];
     for (entry, &rec) in valid.recordings.iter().zip(recordings) {
         let lv = process_recording(rec, &valid.emg_labels, &valid.force_label)?;
+        notes.extend(rec.notes.iter().map(|n| format!("{}: {n}", rec.file)));
         if lv.band.lowered {
             notes.push(format!(
                 "{}: sample rate {} Hz, Nyquist {} Hz is at or below 500 Hz: band-pass upper cut-off {} Hz",
@@ -430,17 +522,10 @@ pub fn process_session_refs(
                 rec.file, valid.force_label
             ));
         }
-        if let Some(k) = rec.labels.iter().position(|l| *l == valid.force_label) {
-            if let Some(u) = rec.units.get(k).filter(|u| !u.is_empty() && *u != "N") {
-                notes.push(format!(
-                    "{}: force channel {} is in {u:?}, not N; force_N is in the file's unit",
-                    rec.file, valid.force_label
-                ));
-            }
-        }
+        notes.extend(lv.notes);
         let s = &mut sums[entry.test.index()];
-        for (a, v) in s.0.iter_mut().zip(lv.emg.0) {
-            *a += v;
+        for (m, v) in lv.emg.iter() {
+            s.0[m.index()] += v;
         }
         s.1 += lv.force;
         s.2 += 1;
@@ -451,18 +536,18 @@ pub fn process_session_refs(
             (n > 0).then(|| (t, e.map(|v| v / n as f64), f / n as f64, n))
         })
         .collect();
-    let mut activation = vec![[0.0f64; 12]; present.len()];
-    let mut maxes = Vec::with_capacity(12);
-    for m in Muscle::ALL {
+    let mut activation = vec![MuscleSubset::<f64>::default(); present.len()];
+    let mut maxes = MuscleSubset::default();
+    for (m, label) in valid.emg_labels.iter() {
         let col: Vec<f64> = present.iter().map(|p| p.1[m.index()]).collect();
         let (norm, imax) = signal::normalize_by_max(&col).ok_or_else(|| EmgError::ZeroChannel {
-            label: valid.emg_labels.get(m).clone(),
+            label: label.clone(),
             name: m.to_string(),
         })?;
         for (row, v) in activation.iter_mut().zip(norm) {
-            row[m.index()] = v;
+            row.0[m.index()] = Some(v);
         }
-        maxes.push(ChannelMax {
+        maxes.0[m.index()] = Some(ChannelMax {
             test: present[imax].0,
             activation: 1.0,
         });
@@ -474,12 +559,12 @@ pub fn process_session_refs(
             test: p.0,
             repetitions: p.3,
             force_n: p.2,
-            activation: MuscleMap(a),
+            activation: a,
         })
         .collect();
     Ok(ProcessedSession {
         trials,
-        channel_max: MuscleMap(maxes.try_into().expect("twelve")),
+        channel_max: maxes,
         sources: recordings
             .iter()
             .map(|r| Source {

@@ -21,18 +21,53 @@ pub const HOLD_THRESHOLD: f64 = 0.8;
 /// channel flat (a dead channel reads one ADC code, or flickers between two
 /// or three).
 pub const FLAT_MIN_DISTINCT: usize = 4;
-/// An EMG channel is clipped when the samples exactly at its own maximum, or
-/// exactly at its own minimum (a rail), are either a run of consecutive
-/// samples lasting at least this long (s) ...
-pub const CLIP_RUN_S: f64 = 0.005;
-/// ... (and never fewer than this many samples) ...
-pub const CLIP_RUN_MIN_SAMPLES: usize = 3;
-/// ... or, anywhere in the recording, at least this fraction of the samples ...
+/// Clipping test (EMG channels). A saturating amplifier or ADC maps every
+/// value beyond its range onto the range's end, so a clipped channel piles
+/// samples onto its extreme value (a rail): markedly more of them than sit at
+/// the values just inside it. An unclipped signal's density falls towards
+/// its extremes, so its extreme value holds no more samples than its
+/// neighbours, however coarsely it is quantized (a 4- to 12-valued signal
+/// sits on its extreme less often than on the next value). A channel is
+/// clipped at a rail when the samples exactly at that value are
+///
+/// * at least [`CLIP_PILEUP_RATIO`] times the most samples at any of the
+///   [`CLIP_NEIGHBOURS`] nearest distinct values inside it, and
+/// * at least [`CLIP_COUNT_FRACTION`] of the recording's samples and at least
+///   [`CLIP_COUNT_MIN_SAMPLES`] (a few samples at the extreme are not a pile-up).
+///
+/// On the public files of `../shared/c3d` the ratio separates cleanly: the
+/// saturated EMG channels reach 18 to 437 (Vicon ZeroWire "EMG 8", Qualisys
+/// "EMG 14"), every coarse channel with 10 or more samples on a rail stays
+/// below 0.3 (`tests/emg_real_signals.rs`).
+pub const CLIP_PILEUP_RATIO: f64 = 4.0;
+/// Distinct values inside a rail its count is compared with.
+pub const CLIP_NEIGHBOURS: usize = 3;
+/// Least fraction of the samples at a rail for clipping ...
 pub const CLIP_COUNT_FRACTION: f64 = 0.001;
-/// ... and at least this many. (An unclipped signal reaches its extreme value
-/// once, or a few times when coarsely quantized; a noise-like EMG clipped by
-/// a saturating amplifier sits on the rail often but seldom for long.)
+/// ... and least number.
 pub const CLIP_COUNT_MIN_SAMPLES: usize = 10;
+/// A channel with fewer distinct values than this over a recording is
+/// coarsely quantized: not an error, reported in the session's `notes` (its
+/// amplitude resolution is coarse compared with its range).
+pub const COARSE_DISTINCT: usize = 64;
+
+/// Force-channel plausibility (the channel that defines the hold window): a
+/// force channel in N whose largest excursion (the hold detector's peak) is
+/// below this is refused: no test or trial of the study is this weak, and a
+/// noise-only plate's peak is of this order (1.66 N in the case of issue 16).
+pub const FORCE_MIN_PEAK_N: f64 = 10.0;
+/// The rise of the force (peak minus its resting level, the
+/// [`FORCE_REST_QUANTILE`] quantile of the trace) must be at least this many
+/// times its noise floor ([`noise_floor`]). White noise alone rises about
+/// 5.5 of its standard deviations over its 5 % quantile in a few thousand
+/// samples; an MVC hold rises hundreds.
+pub const FORCE_MIN_RISE_OVER_NOISE: f64 = 10.0;
+/// Quantile of the (sign-corrected) trace taken as its resting level.
+pub const FORCE_REST_QUANTILE: f64 = 0.05;
+/// The hold window's mean must be at least this fraction of the peak: a held
+/// force, not a spike or a burst (raw EMG read as force has a window mean
+/// near zero).
+pub const FORCE_MIN_HOLD_FRACTION: f64 = 0.5;
 
 /// The band-pass band used for a sample rate.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -237,86 +272,176 @@ pub fn is_flat(x: &[f64]) -> bool {
     true
 }
 
-/// Minimum run length (samples) that counts as clipping at rate `fs`.
-pub fn clip_run_samples(fs: f64) -> usize {
-    ((CLIP_RUN_S * fs).ceil() as usize).max(CLIP_RUN_MIN_SAMPLES)
-}
-
-/// Minimum number of samples at one rail that counts as clipping in a
+/// Least number of samples at one rail that can count as clipping in a
 /// recording of `n` samples.
 pub fn clip_count_samples(n: usize) -> usize {
     ((CLIP_COUNT_FRACTION * n as f64).ceil() as usize).max(CLIP_COUNT_MIN_SAMPLES)
 }
 
-/// Samples pinned at a rail.
+/// A rail of a channel: its extreme value and how many samples sit there
+/// and at the nearest values inside it.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ClipRun {
-    /// Start of the longest run at this rail.
-    pub start: usize,
-    /// Length of that run.
-    pub len: usize,
-    /// Samples at this rail in the whole recording.
-    pub count: usize,
+pub struct RailCount {
     pub value: f64,
+    /// Samples exactly at the rail.
+    pub count: usize,
+    /// The most samples at any of the [`CLIP_NEIGHBOURS`] nearest distinct
+    /// values inside the rail (0 if there are none).
+    pub neighbours: usize,
     /// True at the maximum, false at the minimum.
     pub at_max: bool,
 }
 
-/// Clipping test: the rail (maximum or minimum) whose longest run is at
-/// least `min_run`, or whose total count is at least `min_count`.
-pub fn clipped(x: &[f64], min_run: usize, min_count: usize) -> Option<ClipRun> {
-    rails(x)
-        .into_iter()
-        .find(|r| r.len >= min_run || r.count >= min_count)
+impl RailCount {
+    /// Samples at the rail over the most at a neighbouring value.
+    pub fn ratio(&self) -> f64 {
+        self.count as f64 / self.neighbours.max(1) as f64
+    }
 }
 
-/// For the maximum and then the minimum value: longest run and total count.
-pub fn rails(x: &[f64]) -> Vec<ClipRun> {
-    if x.is_empty() {
-        return Vec::new();
-    }
-    let (mn, mx) = x
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-            (a.min(v), b.max(v))
-        });
-    let mut out = Vec::with_capacity(2);
-    for (rail, at_max) in [(mx, true), (mn, false)] {
-        let (mut best_start, mut best_len, mut count) = (0, 0, 0);
-        let mut i = 0;
-        while i < x.len() {
-            if x[i] == rail {
-                let start = i;
-                while i < x.len() && x[i] == rail {
-                    i += 1;
-                }
-                count += i - start;
-                if i - start > best_len {
-                    best_len = i - start;
-                    best_start = start;
-                }
-            } else {
-                i += 1;
-            }
+/// The `CLIP_NEIGHBOURS + 1` largest distinct values of `x` (by `key`) with
+/// their counts, largest first, in one pass. A value dropped from the set is
+/// below that many others already seen, so it can never return to it: the
+/// counts kept are exact.
+fn top_counts(x: &[f64], key: impl Fn(f64) -> f64) -> Vec<(f64, usize)> {
+    let k = CLIP_NEIGHBOURS + 1;
+    let mut top: Vec<(f64, usize)> = Vec::with_capacity(k + 1);
+    for &v in x {
+        let v = key(v);
+        if let Some(e) = top.iter_mut().find(|e| e.0 == v) {
+            e.1 += 1;
+        } else if top.len() < k || v > top[top.len() - 1].0 {
+            let at = top.iter().position(|e| v > e.0).unwrap_or(top.len());
+            top.insert(at, (v, 1));
+            top.truncate(k);
         }
-        out.push(ClipRun {
-            start: best_start,
-            len: best_len,
-            count,
-            value: rail,
-            at_max,
-        });
     }
-    out
+    top
 }
 
-/// The longest run of consecutive samples exactly equal to the channel's
-/// maximum or minimum, if it is at least `min_run` long.
-pub fn clipped_run(x: &[f64], min_run: usize) -> Option<ClipRun> {
+/// The maximum and the minimum rail of a channel (finite samples).
+pub fn rails(x: &[f64]) -> [RailCount; 2] {
+    let make = |t: Vec<(f64, usize)>, at_max: bool, sign: f64| RailCount {
+        value: sign * t.first().map_or(f64::NAN, |e| e.0),
+        count: t.first().map_or(0, |e| e.1),
+        neighbours: t.iter().skip(1).map(|e| e.1).max().unwrap_or(0),
+        at_max,
+    };
+    [make(top_counts(x, |v| v), true, 1.0), make(top_counts(x, |v| -v), false, -1.0)]
+}
+
+/// The clipping test (see [`CLIP_PILEUP_RATIO`]): the first rail (maximum,
+/// then minimum) with a pile-up of at least `min_count` samples.
+pub fn clipped(x: &[f64], min_count: usize) -> Option<RailCount> {
     rails(x)
         .into_iter()
-        .filter(|r| r.len >= min_run)
-        .max_by_key(|r| r.len)
+        .find(|r| r.count >= min_count && r.count as f64 >= CLIP_PILEUP_RATIO * r.neighbours as f64)
+}
+
+/// Distinct values of `x`, counting no further than `limit`.
+pub fn distinct_up_to(x: &[f64], limit: usize) -> usize {
+    let mut seen = std::collections::HashSet::with_capacity(limit.min(x.len()));
+    for v in x {
+        seen.insert(if *v == 0.0 { 0 } else { v.to_bits() });
+        if seen.len() >= limit {
+            break;
+        }
+    }
+    seen.len()
+}
+
+/// The `q` quantile (nearest rank) of `x`, `x` finite and not empty.
+pub fn quantile(x: &[f64], q: f64) -> f64 {
+    let mut v = x.to_vec();
+    let k = ((q * (v.len() - 1) as f64).round() as usize).min(v.len() - 1);
+    *v.select_nth_unstable_by(k, |a, b| a.total_cmp(b)).1
+}
+
+/// The noise floor of a trace: the standard deviation of its white noise,
+/// estimated from the sample-to-sample differences, robustly (their median
+/// absolute deviation / 0.6745, over sqrt 2). A slow force (ramps, a hold)
+/// barely moves these differences; sensor noise sets them.
+pub fn noise_floor(x: &[f64]) -> f64 {
+    if x.len() < 3 {
+        return 0.0;
+    }
+    let d: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
+    let med = quantile(&d, 0.5);
+    let dev: Vec<f64> = d.iter().map(|v| (v - med).abs()).collect();
+    quantile(&dev, 0.5) / 0.6745 / std::f64::consts::SQRT_2
+}
+
+/// What the force channel's plausibility check measured.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForceCheck {
+    /// The hold detector's peak, in the channel's units.
+    pub peak: f64,
+    /// Resting level ([`FORCE_REST_QUANTILE`] quantile of the sign-corrected trace).
+    pub rest: f64,
+    pub noise: f64,
+    /// Mean of the sign-corrected trace over the hold window.
+    pub hold_mean: f64,
+}
+
+/// Why a force channel is not a plausible force.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ForceProblem {
+    /// Peak below [`FORCE_MIN_PEAK_N`] (checked only for a channel in N).
+    Weak { peak_n: f64 },
+    /// Rise over the noise floor below [`FORCE_MIN_RISE_OVER_NOISE`].
+    Noise { rise: f64, noise: f64 },
+    /// Hold-window mean below [`FORCE_MIN_HOLD_FRACTION`] of the peak.
+    NotHeld { hold_mean: f64, peak: f64 },
+}
+
+/// Force plausibility (see [`FORCE_MIN_PEAK_N`] and the constants after it).
+/// `to_newtons` converts the channel's unit to N, `None` when its unit is not
+/// a force unit (the peak is then not checked in N).
+pub fn check_force(x: &[f64], w: &HoldWindow, to_newtons: Option<f64>) -> Result<ForceCheck, ForceProblem> {
+    let sign = if w.negative_going { -1.0 } else { 1.0 };
+    let corrected: Vec<f64> = x.iter().map(|v| sign * v).collect();
+    let c = ForceCheck {
+        peak: w.peak,
+        rest: quantile(&corrected, FORCE_REST_QUANTILE),
+        noise: noise_floor(x),
+        hold_mean: window_mean(&corrected, w),
+    };
+    if let Some(k) = to_newtons {
+        if c.peak * k < FORCE_MIN_PEAK_N {
+            return Err(ForceProblem::Weak { peak_n: c.peak * k });
+        }
+    }
+    let rise = c.peak - c.rest;
+    if rise < FORCE_MIN_RISE_OVER_NOISE * c.noise {
+        return Err(ForceProblem::Noise { rise, noise: c.noise });
+    }
+    if c.hold_mean < FORCE_MIN_HOLD_FRACTION * c.peak {
+        return Err(ForceProblem::NotHeld { hold_mean: c.hold_mean, peak: c.peak });
+    }
+    Ok(c)
+}
+
+/// Factor from an EMG channel's unit to volts: V, mV, uV (also µV, μV and
+/// the words), any case; an empty unit (CSV, or a C3D file without
+/// `ANALOG:UNITS`) is taken as V. `None`: not a voltage.
+pub fn emg_unit_to_volts(unit: &str) -> Option<f64> {
+    let u = unit.trim().replace(['µ', 'μ'], "u").to_ascii_lowercase();
+    match u.as_str() {
+        "" | "v" | "volt" | "volts" => Some(1.0),
+        "mv" | "millivolt" | "millivolts" => Some(1e-3),
+        "uv" | "microvolt" | "microvolts" => Some(1e-6),
+        _ => None,
+    }
+}
+
+/// Factor from a force channel's unit to newtons: N or kN (any case); empty
+/// (CSV) is N. `None`: not a force unit (e.g. an uncalibrated channel in V).
+pub fn force_unit_to_newtons(unit: &str) -> Option<f64> {
+    match unit.trim().to_ascii_lowercase().as_str() {
+        "" | "n" | "newton" | "newtons" => Some(1.0),
+        "kn" => Some(1e3),
+        _ => None,
+    }
 }
 
 #[cfg(test)]
@@ -454,31 +579,29 @@ mod tests {
         assert!(is_flat(&[0.0; 100]));
         assert!(is_flat(&[1.0, 2.0, 1.0, 3.0, 2.0]));
         assert!(!is_flat(&[1.0, 2.0, 3.0, 4.0]));
-        assert_eq!(clip_run_samples(1000.0), 5);
-        assert_eq!(clip_run_samples(2000.0), 10);
-        assert_eq!(clip_run_samples(200.0), 3);
-        let mut x: Vec<f64> = (0..100).map(|i| ((i * 37) % 11) as f64 - 5.0).collect();
-        assert_eq!(clipped_run(&x, 5), None);
-        for v in &mut x[40..47] {
-            *v = 9.0;
+        // An unclipped sine, finely quantized: its extremes hold no pile-up.
+        let mut y: Vec<f64> = (0..2000).map(|i| (50.0 * (0.1234 * i as f64).sin()).round()).collect();
+        let lim = clip_count_samples(y.len());
+        assert_eq!(clipped(&y, lim), None, "{:?}", rails(&y));
+        // Clipped at +40: every sample beyond piles onto the rail.
+        for v in y.iter_mut() {
+            *v = v.min(40.0);
         }
-        let c = clipped_run(&x, 5).unwrap();
-        assert_eq!((c.start, c.len, c.value, c.at_max), (40, 7, 9.0, true));
-        for v in &mut x[60..70] {
-            *v = -9.0;
-        }
-        let c = clipped_run(&x, 5).unwrap();
-        assert_eq!((c.start, c.len, c.at_max), (60, 10, false));
-        // Many short visits to a rail: clipped by count, not by run.
-        let mut y: Vec<f64> = (0..2000)
-            .map(|i| 50.0 * (0.1234 * i as f64).sin())
-            .collect();
-        assert_eq!(clipped(&y, 5, clip_count_samples(y.len())), None);
-        for i in (0..2000).step_by(97) {
-            y[i] = 80.0;
-        }
-        let c = clipped(&y, 5, clip_count_samples(y.len())).unwrap();
-        assert_eq!((c.count, c.len, c.at_max), (21, 1, true));
+        let c = clipped(&y, lim).unwrap();
+        assert!(c.at_max && c.value == 40.0 && c.count > 100 && c.ratio() > 4.0, "{c:?}");
+        // A coarse signal of 5 values, its extremes rarer than their neighbours: not clipped.
+        let coarse: Vec<f64> = (0..3000).map(|i| [0.0, 1.0, 1.0, 2.0, 2.0, 2.0, 3.0, 3.0, 4.0, 2.0][i % 10]).collect();
+        let r = rails(&coarse);
+        assert_eq!((r[0].value, r[0].count, r[0].neighbours), (4.0, 300, 1200));
+        assert_eq!((r[1].value, r[1].count, r[1].neighbours), (0.0, 300, 1200));
+        assert_eq!(clipped(&coarse, clip_count_samples(3000)), None);
+        assert_eq!(distinct_up_to(&coarse, COARSE_DISTINCT), 5);
+        // A pile-up of a few samples is not clipping.
+        let mut z: Vec<f64> = (0..2000).map(|i| i as f64 * 0.01).collect();
+        z.extend([500.0; 9]);
+        assert_eq!(clipped(&z, clip_count_samples(z.len())), None);
+        z.push(500.0);
+        assert_eq!(clipped(&z, clip_count_samples(z.len())).map(|c| c.count), Some(10));
         assert_eq!(clip_count_samples(2000), 10);
         assert_eq!(clip_count_samples(360_000), 360);
     }

@@ -172,6 +172,8 @@ fn emg_error(manifest: &Manifest, e: EmgError) -> ApiError {
         | EmgError::NonFinite { file, .. }
         | EmgError::Flat { file, .. }
         | EmgError::Clipped { file, .. }
+        | EmgError::EmgUnit { file, .. }
+        | EmgError::ImplausibleForce { file, .. }
         | EmgError::TooShort { file, .. }
         | EmgError::NoHold { file, .. }
         | EmgError::NoForce { file, .. } => format!("files.{file}"),
