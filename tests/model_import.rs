@@ -124,3 +124,139 @@ fn a_non_zero_default_value_does_not_move_the_imported_joints() {
     assert_eq!(without_source(&plain.sidecar), without_source(&moved.sidecar));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A public model from ../shared/opensim/models (skip outside CI when absent).
+fn shared_model(file: &str, what: &str) -> Option<std::path::PathBuf> {
+    let p = root().join("../shared/opensim/models").join(file);
+    if p.exists() {
+        return Some(p);
+    }
+    assert!(std::env::var_os("CI").is_none(), "{} is missing in CI (CI=true): {what} cannot run", p.display());
+    eprintln!("skipping {what}: {} is not present (outside CI)", p.display());
+    None
+}
+
+fn import_text(text: &str, tag: &str) -> Result<legforce::model::import::Imported, String> {
+    let dir = std::env::temp_dir().join(format!("legforce-import-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(format!("{tag}.osim"));
+    std::fs::write(&p, text).unwrap();
+    let r = import_files(&p, &root().join("musculoskeletal/map.json")).map_err(|e| e.to_string());
+    std::fs::remove_dir_all(&dir).ok();
+    r
+}
+
+/// `text` with `<locked>true</locked>` set to false inside the named coordinates.
+fn unlock(text: &str, coords: &[&str]) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut inside = false;
+    for line in text.lines() {
+        if coords.iter().any(|c| line.contains(&format!("<Coordinate name=\"{c}\">"))) {
+            inside = true;
+        }
+        if inside && line.contains("<locked>true</locked>") {
+            out.push_str(&line.replace("<locked>true</locked>", "<locked>false</locked>"));
+            inside = false;
+        } else {
+            out.push_str(line);
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// Issue 16: Hamner2010's locked subtalar was moved anyway (10 mm). A locked
+/// coordinate the leg moves is refused naming it; a locked coordinate of a
+/// joint imported as fixed (mtp) is held at its value, and the import says so.
+#[test]
+fn locked_coordinates_are_refused_or_held_and_said() {
+    let Some(p) = shared_model("FullBodyModel_Hamner2010_v2_0.osim", "the locked-coordinate check") else { return };
+    let map = root().join("musculoskeletal/map.json");
+    let e = import_files(&p, &map).err().expect("a locked subtalar is refused").to_string();
+    assert!(e.contains("coordinate subtalar_angle_r (joint subtalar_r)") && e.contains("is locked in the model"), "{e}");
+    let text = std::fs::read_to_string(&p).unwrap();
+    let imported = import_text(&unlock(&text, &["subtalar_angle_r", "subtalar_angle_l"]), "hamner").unwrap();
+    for side in ["r", "l"] {
+        let note = format!("coordinate mtp_angle_{side} is locked in the model: held at its value 0 rad (joint mtp_{side} imported as fixed there)");
+        assert!(imported.notes.contains(&note), "{:?}", imported.notes);
+        assert!(imported.notice.contains(&note));
+    }
+}
+
+/// A CoordinateCouplerConstraint on the legs' coordinates is refused naming
+/// it; one on coordinates the legs do not use (the back) is no reason to refuse.
+#[test]
+fn coordinate_couplers_on_the_legs_are_refused_by_name() {
+    let Some(osim) = shared_osim("the coupler check") else { return };
+    let text = std::fs::read_to_string(&osim).unwrap();
+    let coupler = |name: &str, indep: &str, dep: &str| {
+        format!(
+            "<ConstraintSet name=\"constraintset\"><objects><CoordinateCouplerConstraint name=\"{name}\"><isEnforced>true</isEnforced>\
+<coupled_coordinates_function><LinearFunction><coefficients> 1 0</coefficients></LinearFunction></coupled_coordinates_function>\
+<independent_coordinate_names>{indep}</independent_coordinate_names><dependent_coordinate_name>{dep}</dependent_coordinate_name>\
+</CoordinateCouplerConstraint></objects><groups /></ConstraintSet>"
+        )
+    };
+    let set = "<ConstraintSet name=\"constraintset\">\n\t\t\t<objects />\n\t\t\t<groups />\n\t\t</ConstraintSet>";
+    assert!(text.contains(set));
+    let e = import_text(&text.replace(set, &coupler("knee_coupler", "hip_flexion_r", "knee_angle_r")), "coupled").err().unwrap();
+    assert!(e.contains("CoordinateCouplerConstraint knee_coupler") && e.contains("knee_angle_r"), "{e}");
+    let plain = import_files(&osim, &root().join("musculoskeletal/map.json")).unwrap();
+    let back = import_text(&text.replace(set, &coupler("back_coupler", "lumbar_extension", "lumbar_bending")), "back").unwrap();
+    assert_eq!(back.urdf, plain.urdf);
+}
+
+/// Only what the map imports is checked: a non-CustomJoint elsewhere (a welded
+/// hand) and a wrap object on a muscle the map leaves out (add_brev) change
+/// nothing; the same wrap on a mapped muscle (glut_med1) is refused naming it.
+#[test]
+fn only_the_imported_joints_and_muscles_are_checked() {
+    let Some(osim) = shared_osim("the lazy checks") else { return };
+    let text = std::fs::read_to_string(&osim).unwrap();
+    let plain = import_files(&osim, &root().join("musculoskeletal/map.json")).unwrap();
+    let weld = "<WeldJoint name=\"hand_weld\"><socket_parent_frame>torso_offset</socket_parent_frame><socket_child_frame>hand_offset</socket_child_frame></WeldJoint>";
+    let with_weld = text.replacen("<JointSet name=\"jointset\">\n\t\t\t<objects>", &format!("<JointSet name=\"jointset\">\n\t\t\t<objects>{weld}"), 1);
+    assert_ne!(with_weld, text);
+    assert_eq!(import_text(&with_weld, "weld").unwrap().urdf, plain.urdf);
+    let wrap = "<PathWrapSet><objects><PathWrap name=\"w\"><wrap_object>femur_cyl</wrap_object></PathWrap></objects><groups /></PathWrapSet>";
+    let wrapped = |muscle: &str| {
+        let at = text.find(&format!("name=\"{muscle}\">")).unwrap();
+        let w = at + text[at..].find("<PathWrapSet>").unwrap();
+        let end = w + text[w..].find("</PathWrapSet>").unwrap() + "</PathWrapSet>".len();
+        format!("{}{wrap}{}", &text[..w], &text[end..])
+    };
+    assert_eq!(import_text(&wrapped("add_brev_r"), "wrap_unmapped").unwrap().urdf, plain.urdf);
+    let e = import_text(&wrapped("glut_med1_r"), "wrap_mapped").err().unwrap();
+    assert!(e.contains("muscle glut_med1_r") && e.contains("wrap objects are not supported"), "{e}");
+}
+
+/// OpenSim 3.x files get the way to convert them, not "body ground: missing
+/// <inertia>"; OpenSim's `::`-qualified tags (ToyLanding's
+/// HuntCrossleyForce::ContactParametersSet) parse, so its refusal is about its
+/// model (a locked hip), not the XML.
+#[test]
+fn opensim_3_files_and_qualified_tags() {
+    let Some(old) = shared_model("gait2392_opensim3x_format.osim", "the 3.x check") else { return };
+    let e = import_files(&old, &root().join("musculoskeletal/map.json")).err().unwrap().to_string();
+    assert!(e.contains("an OpenSim 3.x document (OpenSimDocument Version 30000)") && e.contains("printToXML"), "{e}");
+    let Some(toy) = shared_model("ToyLandingModel.osim", "the :: check") else { return };
+    let m = legforce::model::osim::OsimModel::from_file(&toy).unwrap();
+    assert_eq!(m.name, "ToyLandingModel");
+    let e = import_files(&toy, &root().join("musculoskeletal/map.json")).err().unwrap().to_string();
+    assert!(e.contains("hip_flexion_l") && e.contains("locked"), "{e}");
+}
+
+/// The imported model's NOTICE and URDF name it and its source (issue 16:
+/// every import called itself delp1990/gait2392).
+#[test]
+fn an_imported_model_carries_its_own_name_and_source() {
+    let Some(p) = shared_model("subject01.osim", "the NOTICE check") else { return };
+    let imported = import_files(&p, &root().join("musculoskeletal/map.json")).unwrap();
+    let sha = legforce::util::sha256_hex(&std::fs::read(&p).unwrap());
+    assert!(imported.notice.starts_with("legforce musculoskeletal model imported from the OpenSim model subject01 (subject01.osim)"), "{}", &imported.notice[..200]);
+    for text in [&imported.notice, &imported.urdf, &imported.sidecar.credit] {
+        assert!(text.contains("OpenSim model subject01 (file subject01.osim, SHA-256 ") && text.contains(&sha));
+        assert!(!text.contains("Gait2392_Simbody"), "names gait2392's source");
+    }
+    assert!(imported.urdf.contains("<robot name=\"subject01_legs\""));
+}

@@ -10,5 +10,6 @@ pub fn run(osim: &Path, map: &Path, out: &Path) -> Result<String, String> {
         .map_err(|e| format!("imported model does not load: {e}"))?;
     imported.write(out).map_err(|e| e.to_string())?;
     let n = imported.sidecar.muscles.len();
-    Ok(format!("wrote {} (model.urdf, muscles.json, NOTICE): {} muscles ({} per leg)", out.display(), n, n / 2))
+    let notes: String = imported.notes.iter().map(|m| format!("; {m}")).collect();
+    Ok(format!("wrote {} (model.urdf, muscles.json, NOTICE): {} muscles ({} per leg){notes}", out.display(), n, n / 2))
 }

@@ -73,6 +73,36 @@ pub struct Imported {
     pub urdf: String,
     pub sidecar: Sidecar,
     pub notice: String,
+    /// What the import decided that the model left open (e.g. a locked
+    /// coordinate held at its value); also in the NOTICE.
+    pub notes: Vec<String>,
+}
+
+/// The OpenSim model the committed `musculoskeletal/delp1990` comes from.
+const GAIT2392: &str = "3DGaitModel2392";
+
+/// The credit of an imported model other than gait2392: its own name, file,
+/// hash and `<credits>`.
+fn credit_for(osim: &OsimModel, source: &Source) -> String {
+    if osim.name == GAIT2392 {
+        return CC_BY_CREDIT.to_string();
+    }
+    format!(
+        "Musculoskeletal model derived from the OpenSim model {} (file {}, SHA-256 {}); its authors' credits and licence are those of the source model (its <credits>, quoted in the NOTICE). Changes: converted to URDF plus a JSON sidecar by legforce import-osim; muscle strengths replaced by Delp (1990) values (dissertation Table A1) through the muscle map (SHA-256 {}); 35 muscles per leg kept. Muscle geometry as in the source model; Delp S.L., Loan J.P., Hoy M.G., Zajac F.E., Topp E.L., Rosen J.M. (1990) for the strengths.",
+        if osim.name.is_empty() { "(unnamed)" } else { &osim.name },
+        source.osim_model,
+        source.osim_sha256,
+        source.map_sha256
+    )
+}
+
+/// A URDF robot name from the model's name: letters, digits and `_`.
+fn robot_name(osim: &OsimModel) -> String {
+    if osim.name == GAIT2392 {
+        return "delp1990_gait2392_legs".into();
+    }
+    let n: String = osim.name.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }).collect();
+    format!("{}_legs", if n.is_empty() { "imported" } else { &n })
 }
 
 pub const CC_BY_CREDIT: &str = "Musculoskeletal model derived from the OpenSim gait2392 model (opensim-models, Models/Gait2392_Simbody), \
@@ -115,29 +145,81 @@ pub fn import_files(osim_path: &Path, map_path: &Path) -> Result<Imported, Impor
 }
 
 pub fn import(osim: &OsimModel, map: &MuscleMap, source: Source) -> Result<Imported, ImportError> {
-    let mut robot = urdf_rs::Robot { name: "delp1990_gait2392_legs".into(), version: None, links: vec![], joints: vec![], materials: vec![] };
+    let mut robot = urdf_rs::Robot { name: robot_name(osim), version: None, links: vec![], joints: vec![], materials: vec![] };
     let root = osim.body(&map.root_body).ok_or_else(|| ImportError::Map { field: "root_body".into(), reason: format!("no body {}", map.root_body) })?;
     robot.links.push(link(&root.name, root.mass_kg, &root.com_m, &root.inertia));
     let mut coupled = Vec::new();
+    let mut notes = Vec::new();
+    // What the imported legs use: their joints' coordinates and their bodies
+    // (plus, below, the bodies and coordinates of the imported muscle paths).
+    let mut used_coordinates: Vec<String> = Vec::new();
+    let mut used_bodies: Vec<String> = vec![root.name.clone()];
     for side in Side::BOTH {
         let sfx = suffix(map, side);
         for body in &map.leg_bodies {
             let name = format!("{body}{sfx}");
-            let joint = osim.joint_to(&name).ok_or_else(|| ImportError::Map { field: "leg_bodies".into(), reason: format!("no joint leads to body {name}") })?;
+            let joint = osim.joint_to_checked(&name)?.ok_or_else(|| ImportError::Map { field: "leg_bodies".into(), reason: format!("no joint leads to body {name}") })?;
             let fixed = map.fixed_joints.iter().any(|f| format!("{f}{sfx}") == joint.name);
+            for c in joint.coordinates.iter().filter(|c| c.locked) {
+                if fixed {
+                    notes.push(format!(
+                        "coordinate {} is locked in the model: held at its value {} rad (joint {} imported as fixed there)",
+                        c.name, c.default_rad, joint.name
+                    ));
+                } else {
+                    return Err(unsupported(
+                        format!("coordinate {} (joint {})", c.name, joint.name),
+                        format!(
+                            "is locked in the model (held at {} rad), but the imported leg moves it (one of the map's leg_coordinates, a degree of freedom of the study's leg): unlock it in the model to import it",
+                            c.default_rad
+                        ),
+                    ));
+                }
+            }
+            used_coordinates.extend(joint.coordinates.iter().map(|c| c.name.clone()));
+            used_bodies.push(name.clone());
             convert_joint(osim, joint, fixed, &mut robot, &mut coupled)?;
         }
     }
     let mut muscles = Vec::new();
     for side in Side::BOTH {
         for m in &map.muscles {
-            muscles.push(convert_muscle(osim, map, m, side)?);
+            let spec = convert_muscle(osim, map, m, side)?;
+            for e in &spec.elements {
+                for p in &e.path {
+                    used_bodies.push(p.body.clone());
+                    used_coordinates.extend(p.condition.iter().map(|c| c.coordinate.clone()));
+                    used_coordinates.extend(p.moving.iter().flatten().map(|a| a.coordinate.clone()));
+                }
+            }
+            muscles.push(spec);
+        }
+    }
+    for c in &osim.constraints {
+        let touches: Vec<&str> = c
+            .coordinates
+            .iter()
+            .filter(|x| match x.strip_prefix("body:") {
+                Some(b) => used_bodies.iter().any(|u| u == b),
+                None => used_coordinates.contains(x),
+            })
+            .map(|x| x.trim_start_matches("body:"))
+            .collect();
+        if !touches.is_empty() {
+            return Err(unsupported(
+                format!("{} {}", c.kind, c.name),
+                format!(
+                    "constrains {} of the imported legs; legforce cannot impose constraints (the coordinates would move independently, not as the model couples them)",
+                    touches.join(", ")
+                ),
+            ));
         }
     }
     let baseline = measure_baseline(osim, map)?;
+    let credit = credit_for(osim, &source);
     let sidecar = Sidecar {
         format: FORMAT.into(),
-        credit: CC_BY_CREDIT.into(),
+        credit: credit.clone(),
         source,
         units: "SI: metres, radians, newtons, kilograms; frames and coordinate signs as OpenSim gait2392".into(),
         body_mass_kg: osim.total_mass_kg(),
@@ -146,12 +228,18 @@ pub fn import(osim: &OsimModel, map: &MuscleMap, source: Source) -> Result<Impor
         muscles,
     };
     let body = urdf_rs::write_to_string(&robot).map_err(|e| unsupported("urdf", e.to_string()))?;
-    let urdf = format!("<!-- {} -->\n{}\n", CC_BY_CREDIT.replace("--", "-"), body.trim_end());
+    let urdf = format!("<!-- {} -->\n{}\n", credit.replace("--", "-"), body.trim_end());
+    let title = if osim.name == GAIT2392 {
+        "legforce musculoskeletal model: musculoskeletal/delp1990".to_string()
+    } else {
+        format!("legforce musculoskeletal model imported from the OpenSim model {} ({})", osim.name, sidecar.source.osim_model)
+    };
+    let held = if notes.is_empty() { String::new() } else { format!("\nImport notes:\n{}\n", notes.iter().map(|n| format!("- {n}\n")).collect::<String>()) };
     let notice = format!(
-        "legforce musculoskeletal model: musculoskeletal/delp1990\n\n{CC_BY_CREDIT}\n\nCredits of the source model ({}):\n{}\n",
+        "{title}\n\n{credit}\n{held}\nCredits of the source model ({}):\n{}\n",
         sidecar.source.osim_model, osim.credits
     );
-    Ok(Imported { urdf, sidecar, notice })
+    Ok(Imported { urdf, sidecar, notice, notes })
 }
 
 impl Imported {
@@ -326,7 +414,7 @@ fn convert_muscle(osim: &OsimModel, map: &MuscleMap, m: &MapMuscle, side: Side) 
             return Err(ImportError::Map { field: format!("{field}.elements"), reason: format!("{} is listed as excluded", e.osim) });
         }
         let name = format!("{}{sfx}", e.osim);
-        let om = osim.muscle(&name).ok_or_else(|| ImportError::Map { field: format!("{field}.elements"), reason: format!("no OpenSim muscle {name}") })?;
+        let om = osim.muscle_checked(&name)?.ok_or_else(|| ImportError::Map { field: format!("{field}.elements"), reason: format!("no OpenSim muscle {name}") })?;
         let share = if m.elements.len() == 1 { 1.0 } else { e.delp_strength_n.unwrap() / delp_total };
         let path = om
             .path

@@ -1,9 +1,14 @@
 //! Reading an OpenSim 4 `.osim` document: the only file that knows OpenSim's XML.
 //!
 //! It extracts what the leg model needs (bodies, CustomJoints with their
-//! SpatialTransform, muscle geometry paths) into plain structs, and refuses
-//! anything it cannot represent exactly (other joint types, wrap objects,
-//! unknown function types) with an error that names the element.
+//! SpatialTransform, muscle geometry paths, coordinate couplers) into plain
+//! structs. What it cannot represent exactly (other joint types, wrap
+//! objects, unknown function types) is kept as the reason, naming the
+//! element, and refused only when the importer uses that joint or muscle: a
+//! model's arms or unmapped muscles are no reason to refuse its legs.
+//! OpenSim 3.x documents (`Version` below 40000) are refused with the way to
+//! convert them; OpenSim's `::`-qualified tag names (e.g.
+//! `HuntCrossleyForce::ContactParametersSet`) are read.
 
 use super::function::{Function, SimmSpline};
 use nalgebra::{Matrix3, Vector3};
@@ -18,6 +23,9 @@ pub enum OsimError {
     Xml(String),
     #[error("{element}: {reason}")]
     Invalid { element: String, reason: String },
+    /// A document of another OpenSim format version.
+    #[error("{0}")]
+    Version(String),
 }
 
 /// Largest `.osim` document read (32 MiB; the public models are under 1 MB).
@@ -47,6 +55,26 @@ pub struct OsimCoordinate {
     pub name: String,
     pub range_rad: (f64, f64),
     pub default_rad: f64,
+    /// `<locked>true</locked>`: OpenSim holds the coordinate at its value.
+    pub locked: bool,
+}
+
+/// A `CoordinateCouplerConstraint` (or another constraint) and the
+/// coordinates it ties together.
+#[derive(Clone, Debug)]
+pub struct OsimConstraint {
+    pub kind: String,
+    pub name: String,
+    pub coordinates: Vec<String>,
+}
+
+/// A joint or muscle the reader cannot represent: why, kept until used.
+#[derive(Clone, Debug)]
+pub struct Unsupported {
+    pub name: String,
+    /// For a joint: its child body.
+    pub child_body: String,
+    pub reason: String,
 }
 
 /// One of the six TransformAxis of a SpatialTransform.
@@ -109,6 +137,33 @@ pub struct OsimModel {
     pub bodies: Vec<OsimBody>,
     pub joints: Vec<OsimJoint>,
     pub muscles: Vec<OsimMuscle>,
+    /// Joints that are not CustomJoints or that use what cannot be imported.
+    pub unsupported_joints: Vec<Unsupported>,
+    /// Muscles whose path cannot be imported (wrap objects, point types).
+    pub unsupported_muscles: Vec<Unsupported>,
+    /// Enabled constraints of the ConstraintSet.
+    pub constraints: Vec<OsimConstraint>,
+}
+
+/// OpenSim tag names may hold `::` (`HuntCrossleyForce::ContactParameters`),
+/// which XML reads as a namespace prefix: rewritten to `__` inside tag names
+/// only (text and attribute values are left alone).
+fn unqualify_tags(text: &str) -> std::borrow::Cow<'_, str> {
+    if !text.contains("::") {
+        return std::borrow::Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(i) = rest.find('<') {
+        out.push_str(&rest[..=i]);
+        rest = &rest[i + 1..];
+        let skip = usize::from(rest.starts_with('/'));
+        let end = skip + rest[skip..].find(|c: char| c.is_whitespace() || c == '>' || c == '/').unwrap_or(rest.len() - skip);
+        out.push_str(&rest[..end].replace("::", "__"));
+        rest = &rest[end..];
+    }
+    out.push_str(rest);
+    std::borrow::Cow::Owned(out)
 }
 
 impl OsimModel {
@@ -132,13 +187,24 @@ impl OsimModel {
             return Err(OsimError::Xml(format!("the document is larger than the ceiling of {OSIM_MAX_BYTES} bytes")));
         }
         let opts = roxmltree::ParsingOptions { nodes_limit: OSIM_MAX_NODES, ..Default::default() };
-        let doc = Document::parse_with_options(text, opts).map_err(|e| match e {
+        let text = unqualify_tags(text);
+        let doc = Document::parse_with_options(&text, opts).map_err(|e| match e {
             roxmltree::Error::NodesLimitReached => {
                 OsimError::Xml(format!("more than the ceiling of {OSIM_MAX_NODES} XML nodes"))
             }
             e => OsimError::Xml(e.to_string()),
         })?;
         check_depth(&doc)?;
+        if let Some(v) = doc.descendants().find(|n| n.has_tag_name("OpenSimDocument")).and_then(|d| d.attribute("Version")) {
+            match v.trim().parse::<u32>() {
+                Ok(n) if n < 40000 => {
+                    return Err(OsimError::Version(format!(
+                        "an OpenSim 3.x document (OpenSimDocument Version {n}); legforce reads the OpenSim 4 format: convert it with OpenSim 4 (Python: opensim.Model(path).printToXML(out))"
+                    )))
+                }
+                _ => {}
+            }
+        }
         let model = doc
             .descendants()
             .find(|n| n.has_tag_name("Model"))
@@ -154,24 +220,54 @@ impl OsimModel {
             .map(parse_body)
             .collect::<Result<Vec<_>, _>>()?;
         let mut joints = Vec::new();
+        let mut unsupported_joints = Vec::new();
         for j in set_objects(model, "JointSet") {
-            match j.tag_name().name() {
-                "CustomJoint" => joints.push(parse_custom_joint(j)?),
-                other => {
-                    return Err(invalid(
-                        format!("joint {}", j.attribute("name").unwrap_or("?")),
-                        format!("{other} is not supported (only CustomJoint)"),
-                    ))
+            let jname = j.attribute("name").unwrap_or("?").to_string();
+            let parsed = match j.tag_name().name() {
+                "CustomJoint" => parse_custom_joint(j),
+                other => Err(invalid(format!("joint {jname}"), format!("{other} is not supported (only CustomJoint)"))),
+            };
+            match parsed {
+                Ok(pj) => joints.push(pj),
+                Err(e) => {
+                    let child_body = parse_offset_frame(j, "socket_child_frame", &jname).map(|f| f.body).unwrap_or_default();
+                    unsupported_joints.push(Unsupported { name: jname, child_body, reason: e.to_string() });
                 }
             }
         }
         let mut muscles = Vec::new();
+        let mut unsupported_muscles = Vec::new();
         for f in set_objects(model, "ForceSet") {
             if let Some(path) = child(f, "GeometryPath") {
-                muscles.push(parse_muscle(f, path)?);
+                match parse_muscle(f, path) {
+                    Ok(m) => muscles.push(m),
+                    Err(e) => unsupported_muscles.push(Unsupported {
+                        name: f.attribute("name").unwrap_or("?").to_string(),
+                        child_body: String::new(),
+                        reason: e.to_string(),
+                    }),
+                }
             }
         }
-        Ok(OsimModel { name, credits, gravity, bodies, joints, muscles })
+        let mut constraints = Vec::new();
+        for c in set_objects(model, "ConstraintSet") {
+            let enforced = child_text(c, "isEnforced").is_none_or(|e| e != "false") && child_text(c, "isDisabled").is_none_or(|d| d != "true");
+            if !enforced {
+                continue;
+            }
+            let mut coordinates: Vec<String> = Vec::new();
+            for tag in ["independent_coordinate_names", "dependent_coordinate_name", "coordinate_names"] {
+                coordinates.extend(child_text(c, tag).unwrap_or_default().split_whitespace().map(String::from));
+            }
+            let bodies: Vec<String> = ["socket_body_1", "socket_body_2", "socket_body", "socket_frame_1", "socket_frame_2"]
+                .iter()
+                .filter_map(|t| child_text(c, t))
+                .map(|b| body_of_socket(&b))
+                .collect();
+            coordinates.extend(bodies.into_iter().map(|b| format!("body:{b}")));
+            constraints.push(OsimConstraint { kind: c.tag_name().name().to_string(), name: c.attribute("name").unwrap_or("?").to_string(), coordinates });
+        }
+        Ok(OsimModel { name, credits, gravity, bodies, joints, muscles, unsupported_joints, unsupported_muscles, constraints })
     }
 
     pub fn body(&self, name: &str) -> Option<&OsimBody> {
@@ -182,9 +278,25 @@ impl OsimModel {
         self.muscles.iter().find(|m| m.name == name)
     }
 
+    /// The muscle `name`, or why it cannot be imported.
+    pub fn muscle_checked(&self, name: &str) -> Result<Option<&OsimMuscle>, OsimError> {
+        match self.unsupported_muscles.iter().find(|u| u.name == name) {
+            Some(u) => Err(invalid(format!("muscle {name}"), u.reason.clone())),
+            None => Ok(self.muscle(name)),
+        }
+    }
+
     /// The joint whose child frame is fixed in body `child`.
     pub fn joint_to(&self, child: &str) -> Option<&OsimJoint> {
         self.joints.iter().find(|j| j.child.body == child)
+    }
+
+    /// The joint to body `child`, or why it cannot be imported.
+    pub fn joint_to_checked(&self, child: &str) -> Result<Option<&OsimJoint>, OsimError> {
+        match self.unsupported_joints.iter().find(|u| u.child_body == child) {
+            Some(u) => Err(invalid(format!("joint {} (to body {child})", u.name), u.reason.clone())),
+            None => Ok(self.joint_to(child)),
+        }
     }
 
     pub fn total_mass_kg(&self) -> f64 {
@@ -337,7 +449,8 @@ fn parse_custom_joint(j: Node) -> Result<OsimJoint, OsimError> {
                 return Err(invalid(what, "range must be two numbers, min <= max"));
             }
             let default_rad = child(c, "default_value").map(|d| numbers(d, &what)).transpose()?.and_then(|v| v.first().copied()).unwrap_or(0.0);
-            coordinates.push(OsimCoordinate { name: cname, range_rad: (r[0], r[1]), default_rad });
+            let locked = child_text(c, "locked").is_some_and(|l| l == "true");
+            coordinates.push(OsimCoordinate { name: cname, range_rad: (r[0], r[1]), default_rad, locked });
         }
     }
     let st = required(j, "SpatialTransform", &owner)?;
