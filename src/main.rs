@@ -128,12 +128,13 @@ enum Command {
         #[arg(long)]
         model: Option<PathBuf>,
     },
-    /// The HTTP service (API v1) on an embedded SQLite database.
+    /// The HTTP service (API v1) on an embedded SQLite database or a shared PostgreSQL server.
     Serve {
         /// Address and port to listen on.
         #[arg(long, default_value = "127.0.0.1:8080")]
         addr: std::net::SocketAddr,
-        /// SQLite database file, created and migrated if missing (default: $LEGFORCE_DB, then ./legforce.db).
+        /// SQLite database file, created and migrated if missing, or a postgres://user@host/db URL of a
+        /// PostgreSQL server shared by replicas (default: $LEGFORCE_DB, then ./legforce.db).
         #[arg(long)]
         db: Option<PathBuf>,
         /// Load the study's 12 subjects into an empty database.
@@ -160,9 +161,17 @@ enum Command {
     /// Re-tune every subject with a session newer than its current strength profile (the nightly job).
     /// A subject that failed is held back until its data change; exit 1 only for failures new in this run.
     Retune {
-        /// SQLite database file (default: $LEGFORCE_DB, then ./legforce.db).
+        /// SQLite database file, or a postgres:// URL (default: $LEGFORCE_DB, then ./legforce.db).
         #[arg(long)]
         db: Option<PathBuf>,
+        /// Work on the newest running run beside its other workers (start one if none runs):
+        /// N `retune --join` processes share one run, each subject claimed with a lease.
+        #[arg(long)]
+        join: bool,
+        /// Lease of a claimed subject, seconds (default 120): after it, another worker takes the
+        /// subject over from a worker that died.
+        #[arg(long)]
+        lease_secs: Option<f64>,
     },
     /// API tokens.
     #[command(subcommand)]
@@ -214,7 +223,7 @@ enum TokenCommand {
         /// What the token may do: read < write < admin (each includes the ones before).
         #[arg(long, value_enum)]
         scope: ScopeArg,
-        /// SQLite database file (default: $LEGFORCE_DB, then ./legforce.db).
+        /// SQLite database file, or a postgres:// URL (default: $LEGFORCE_DB, then ./legforce.db).
         #[arg(long)]
         db: Option<PathBuf>,
         /// A note kept with the token (who or what it is for).
@@ -226,7 +235,7 @@ enum TokenCommand {
     },
     /// List tokens: id, scope, created, last used, expiry, revocation, label (never the token).
     List {
-        /// SQLite database file (default: $LEGFORCE_DB, then ./legforce.db).
+        /// SQLite database file, or a postgres:// URL (default: $LEGFORCE_DB, then ./legforce.db).
         #[arg(long)]
         db: Option<PathBuf>,
     },
@@ -234,7 +243,7 @@ enum TokenCommand {
     Revoke {
         /// The token's id.
         id: i64,
-        /// SQLite database file (default: $LEGFORCE_DB, then ./legforce.db).
+        /// SQLite database file, or a postgres:// URL (default: $LEGFORCE_DB, then ./legforce.db).
         #[arg(long)]
         db: Option<PathBuf>,
     },
@@ -295,7 +304,7 @@ fn main() -> ExitCode {
                 },
             })
         }
-        Command::Retune { db } => cli::service::retune(&cli::service::db_path(db.as_deref())),
+        Command::Retune { db, join, lease_secs } => cli::service::retune(&cli::service::db_path(db.as_deref()), join, lease_secs),
         Command::Token(TokenCommand::Create { scope, db, label, expires_in }) => {
             cli::service::token_create(&cli::service::db_path(db.as_deref()), scope.as_str(), label.as_deref(), expires_in.as_deref())
         }

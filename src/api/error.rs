@@ -45,6 +45,11 @@ impl From<StoreError> for ApiError {
             StoreError::NotFound { .. } => ApiError::NotFound(e.to_string()),
             StoreError::IdempotencyMismatch { .. } => ApiError::IdempotencyMismatch(e.to_string()),
             StoreError::Conflict(m) => ApiError::Conflict(m),
+            // The cause is logged, not sent: it may name the database host.
+            StoreError::Unavailable(cause) => {
+                tracing::warn!(%cause, "database unavailable");
+                ApiError::Unavailable("the database is not reachable; retry later".into())
+            }
             StoreError::Other(m) => ApiError::Internal(m),
         }
     }

@@ -18,7 +18,7 @@
 //! input, so retrying the same data could only fail the same way, every night.
 
 use crate::input::FieldError;
-use crate::store::{DataStamp, NewHold, NewProfile, ProfileRow, RunRow, RunSubject, SessionRow, Store, StoreError, SubjectRow};
+use crate::store::{Claim, DataStamp, NewHold, NewProfile, ProfileRow, RunRow, RunSubject, SessionRow, Store, StoreError, SubjectRow};
 use crate::tasks::conventions::{Pedal, SeedPosture};
 use crate::tuning::{EmgMaxEntry, MvcForcesGiven, TuningAnthropometry, TuningCondition, TuningReport, TuningRequest};
 use serde::Deserialize;
@@ -184,23 +184,78 @@ pub fn execute_run_until(
     progress: &mut dyn FnMut(usize, usize, &RunSubject),
     stop: &dyn Fn() -> bool,
 ) -> Result<RunRow, StoreError> {
-    let run = store.get_run(run_id)?;
-    let total = run.subjects.iter().filter(|s| s.status != "held").count();
-    let mut failed = false;
-    let mut done = total - run.subjects.iter().filter(|s| s.status == "pending").count();
-    for s in run.subjects.iter().filter(|s| s.status == "pending") {
+    work_run(store, tuner, run_id, &Worker::new(DEFAULT_LEASE_S), progress, stop)
+}
+
+/// How long a claimed subject stays its worker's, seconds, unless `--lease-secs` says
+/// otherwise: far above one subject's tuning (well under a second with the engine),
+/// so a live worker never loses a subject, and short enough that a crashed worker's
+/// subject waits minutes, not a night, for another worker.
+pub const DEFAULT_LEASE_S: f64 = 120.0;
+
+/// How often a worker with nothing to claim looks again (the others' leases may expire).
+const WAIT_POLL: std::time::Duration = std::time::Duration::from_millis(500);
+
+/// One worker of a tuning run: its name in the run's claims and its lease.
+#[derive(Clone, Debug)]
+pub struct Worker {
+    /// Host, process id and a random part: unique across replicas and restarts.
+    pub id: String,
+    pub lease_s: f64,
+}
+
+impl Worker {
+    pub fn new(lease_s: f64) -> Worker {
+        let mut b = [0u8; 4];
+        let _ = getrandom::fill(&mut b);
+        Worker { id: format!("{}:{}:{}", hostname(), std::process::id(), crate::util::hex(&b)), lease_s }
+    }
+}
+
+fn hostname() -> String {
+    let mut buf = [0u8; 256];
+    // SAFETY: the buffer is valid for its length; gethostname NUL-terminates within it
+    // when the name fits (and we cut at the first NUL or the end either way).
+    let ok = unsafe { libc::gethostname(buf.as_mut_ptr().cast(), buf.len()) } == 0;
+    let end = buf.iter().position(|&b| b == 0).unwrap_or(buf.len());
+    if ok { String::from_utf8_lossy(&buf[..end]).into_owned() } else { "unknown-host".into() }
+}
+
+/// Works on a run beside any number of other workers (processes or replicas on the
+/// same store): claims one pending subject at a time with a lease, tunes it and
+/// commits its outcome, until nothing is pending; waits while the pending subjects
+/// are all leased by others (a dead worker's lease expires and its subject is taken
+/// over). `progress(done, total, outcome)` counts every worker's results, as stored.
+/// A subject is tuned by the worker holding its lease; should a lease expire under a
+/// live worker, the profile is still stored once (`insert_profile` with
+/// `only_if_stale`) and the outcome recorded once (`finish_run_subject` only changes
+/// a pending subject).
+pub fn work_run(
+    store: &dyn Store,
+    tuner: &Tuner,
+    run_id: i64,
+    worker: &Worker,
+    progress: &mut dyn FnMut(usize, usize, &RunSubject),
+    stop: &dyn Fn() -> bool,
+) -> Result<RunRow, StoreError> {
+    loop {
         if stop() {
             store.finish_run(run_id, "interrupted")?;
             return store.get_run(run_id);
         }
-        let outcome = run_one(store, tuner, run_id, s.subject_id)?;
-        failed |= outcome.status == "failed";
-        store.finish_run_subject(run_id, &outcome)?;
-        done += 1;
-        progress(done, total, &outcome);
+        match store.claim_run_subject(run_id, &worker.id, worker.lease_s)? {
+            Claim::Subject(subject_id) => {
+                let outcome = run_one(store, tuner, run_id, subject_id)?;
+                store.finish_run_subject(run_id, &outcome)?;
+                let run = store.get_run(run_id)?;
+                let total = run.subjects.iter().filter(|s| s.status != "held").count();
+                let pending = run.subjects.iter().filter(|s| s.status == "pending").count();
+                progress(total - pending, total, &outcome);
+            }
+            Claim::Wait => std::thread::sleep(WAIT_POLL),
+            Claim::Done => return store.get_run(run_id),
+        }
     }
-    store.finish_run(run_id, if failed { "failed" } else { "succeeded" })?;
-    store.get_run(run_id)
 }
 
 /// One pending subject of a run. A failure is held against the rows this call read,

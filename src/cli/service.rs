@@ -4,7 +4,6 @@ use crate::api::dto::{from_value, SessionInput, SubjectInput};
 use crate::api::extract::token_hash;
 use crate::api::{self, tuning, AppState, Limits};
 use crate::model::Model;
-use crate::store::sqlite::SqliteStore;
 use crate::store::{RunSubject, Scope, SeedOutcome, Store, TokenRow};
 use serde_json::{json, Map, Value};
 use std::io::Write;
@@ -20,8 +19,10 @@ pub fn db_path(arg: Option<&Path>) -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("legforce.db"))
 }
 
-pub fn open_store(db: &Path) -> Result<SqliteStore, String> {
-    SqliteStore::open(db).map_err(|e| format!("{}: {e}", db.display()))
+/// The store `--db` names: a `postgres://` (or `postgresql://`) URL is PostgreSQL,
+/// anything else a SQLite file.
+pub fn open_store(db: &Path) -> Result<Arc<dyn Store>, String> {
+    crate::store::open(db).map_err(|e| format!("{}: {e}", crate::store::display_db(db)))
 }
 
 fn init_tracing() {
@@ -46,9 +47,11 @@ pub struct ServeOptions {
 /// Runs the service until SIGTERM / ctrl-c. Prints `listening on ADDR` on stdout once bound.
 pub fn serve(opts: ServeOptions) -> Result<String, String> {
     init_tracing();
-    let existed = opts.db.exists();
+    let shared = opts.db.to_str().is_some_and(crate::store::is_postgres_url);
+    let existed = shared || opts.db.exists();
     let store = open_store(&opts.db)?;
-    for (file, mode) in crate::store::sqlite::exposed_db_files(&opts.db) {
+    let exposed = if shared { vec![] } else { crate::store::sqlite::exposed_db_files(&opts.db) };
+    for (file, mode) in exposed {
         tracing::warn!(
             file = %file.display(),
             mode = %format!("{mode:04o}"),
@@ -62,16 +65,19 @@ pub fn serve(opts: ServeOptions) -> Result<String, String> {
     let (cap, line) = api::fit_connection_cap(conn.max_connections);
     conn.max_connections = cap;
     tracing::info!("{line}");
-    let interrupted = store.interrupt_stale_runs().map_err(|e| e.to_string())?;
+    // A running run in a shared store may be another replica's: it is left to its
+    // leases (a dead worker's subjects are taken over by `retune --join`).
+    let interrupted = if shared { 0 } else { store.interrupt_stale_runs().map_err(|e| e.to_string())? };
     if interrupted > 0 {
         tracing::warn!(interrupted, "tuning runs left running by a stopped process marked interrupted (re-run POST /v1/tuning-runs or legforce retune)");
     }
     if opts.seed_subjects {
-        let msg = seed_subjects(&store)?;
+        let msg = seed_subjects(store.as_ref())?;
         tracing::info!("{msg}");
     }
     let limits = Limits { request_timeout: opts.request_timeout, ..Limits::default() };
-    let state = AppState::new(Arc::new(Model::embedded()), Arc::new(store), limits);
+    let state = AppState::new(Arc::new(Model::embedded()), store, limits);
+    let db_shown = crate::store::display_db(&opts.db);
     let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build().map_err(|e| format!("tokio: {e}"))?;
     rt.block_on(async move {
         let shutdown = api::shutdown_signal();
@@ -79,7 +85,7 @@ pub fn serve(opts: ServeOptions) -> Result<String, String> {
         let local = listener.local_addr().map_err(|e| e.to_string())?;
         println!("listening on {local}");
         let _ = std::io::stdout().flush();
-        tracing::info!(addr = %local, db = %opts.db.display(), "legforce serving");
+        tracing::info!(addr = %local, db = %db_shown, "legforce serving");
         tracing::info!(
             header_timeout_s = conn.header_timeout.as_secs_f64(),
             max_connections = conn.max_connections,
@@ -97,12 +103,26 @@ pub fn serve(opts: ServeOptions) -> Result<String, String> {
 /// one line per subject held back by an earlier failure on unchanged data. Fails
 /// (non-zero exit) only when a subject failed in this run: a held subject was reported
 /// by the run that failed it, and failing every night for it would bury new failures.
-pub fn retune(db: &Path) -> Result<String, String> {
+///
+/// With `join`, works on the newest running run if there is one (started by another
+/// `retune --join` or a replica), beside its other workers, else starts one; N such
+/// processes share one run, each subject claimed with a lease of `lease_s` seconds.
+pub fn retune(db: &Path, join: bool, lease_s: Option<f64>) -> Result<String, String> {
+    let lease_s = lease_s.unwrap_or(tuning::DEFAULT_LEASE_S);
+    if !(lease_s.is_finite() && (1.0..=86_400.0).contains(&lease_s)) {
+        return Err(format!("--lease-secs must be from 1 to 86400 seconds, got {lease_s}"));
+    }
     let store = open_store(db)?;
+    let store = store.as_ref();
     let model = Model::embedded();
-    let run = tuning::start_run(&store).map_err(|e| e.to_string())?;
+    let run = if join { store.join_or_create_run() } else { tuning::start_run(store) }.map_err(|e| e.to_string())?;
     let held: Vec<&RunSubject> = run.subjects.iter().filter(|s| s.status == "held").collect();
-    println!("tuning run {}: {} subjects to tune, {} held back", run.id, run.subjects.len() - held.len(), held.len());
+    if join {
+        let pending = run.subjects.iter().filter(|s| s.status == "pending").count();
+        println!("tuning run {} (joined): {} subjects to tune, {pending} pending, {} held back", run.id, run.subjects.len() - held.len(), held.len());
+    } else {
+        println!("tuning run {}: {} subjects to tune, {} held back", run.id, run.subjects.len() - held.len(), held.len());
+    }
     for s in &held {
         let since = s.held_since.as_deref().unwrap_or("(time not recorded)");
         let reason = s.error.as_deref().unwrap_or("(reason not recorded)");
@@ -110,16 +130,20 @@ pub fn retune(db: &Path) -> Result<String, String> {
     }
     let _ = std::io::stdout().flush();
     let tuner = |v: &crate::tuning::TuningRequest| crate::tuning::tune_request(&model, v);
-    let done = tuning::execute_run(&store, &tuner, run.id, &mut |done, total, s| {
+    let worker = tuning::Worker::new(lease_s);
+    let done = tuning::work_run(store, &tuner, run.id, &worker, &mut |done, total, s| {
         match (&s.profile_id, &s.error) {
             (Some(p), _) => println!("[{done}/{total}] subject {}: {} (profile {p})", s.subject_id, s.status),
             (None, Some(e)) => println!("[{done}/{total}] subject {}: {}: {e}", s.subject_id, s.status),
             (None, None) => println!("[{done}/{total}] subject {}: {}", s.subject_id, s.status),
         }
         let _ = std::io::stdout().flush();
-    })
+    }, &|| false)
     .map_err(|e| {
-        let _ = store.finish_run(run.id, "interrupted");
+        // Alone on the run, this worker's failure ends it; beside others, they finish it.
+        if !join {
+            let _ = store.finish_run(run.id, "interrupted");
+        }
         e.to_string()
     })?;
     let failed: Vec<String> = done.subjects.iter().filter(|s| s.status == "failed").map(|s| format!("subject {}", s.subject_id)).collect();

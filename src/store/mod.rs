@@ -1,11 +1,40 @@
 //! Persistence for the HTTP service: the [`Store`] trait, its error, and row types.
 //!
-//! The service talks to storage only through [`Store`] (atuin's `Database` trait);
-//! [`sqlite::SqliteStore`] is the implementation (embedded SQLite, WAL, migrations
-//! embedded from `migrations/`). Calls are synchronous; the API runs them on
-//! tokio's blocking pool.
+//! The service talks to storage only through [`Store`] (atuin's `Database` trait).
+//! Two implementations: [`sqlite::SqliteStore`] (embedded SQLite, WAL, migrations
+//! embedded from `migrations/`; the default, for one machine) and
+//! [`postgres::PostgresStore`] (a shared PostgreSQL server, migrations from
+//! `migrations/postgres/`; for several replicas). [`open`] picks one from `--db`.
+//! Calls are synchronous; the API runs them on tokio's blocking pool.
 
+pub mod postgres;
 pub mod sqlite;
+
+use std::path::Path;
+use std::sync::Arc;
+
+/// Whether `--db` names a PostgreSQL server (`postgres://` or `postgresql://`) rather
+/// than a SQLite file.
+pub fn is_postgres_url(db: &str) -> bool {
+    db.starts_with("postgres://") || db.starts_with("postgresql://")
+}
+
+/// Opens the store `--db` names: a `postgres://` URL is PostgreSQL, anything else a
+/// SQLite file path (created and migrated if missing). Migrations are applied either way.
+pub fn open(db: &Path) -> Result<Arc<dyn Store>, StoreError> {
+    match db.to_str().filter(|s| is_postgres_url(s)) {
+        Some(url) => Ok(Arc::new(postgres::PostgresStore::connect(url)?)),
+        None => Ok(Arc::new(sqlite::SqliteStore::open(db)?)),
+    }
+}
+
+/// `--db` for logs and messages: a URL without its password.
+pub fn display_db(db: &Path) -> String {
+    match db.to_str().filter(|s| is_postgres_url(s)) {
+        Some(url) => postgres::redact_url(url),
+        None => db.display().to_string(),
+    }
+}
 
 use serde_json::Value;
 use thiserror::Error;
@@ -19,6 +48,10 @@ pub enum StoreError {
     IdempotencyMismatch { key: String },
     #[error("conflict: {0}")]
     Conflict(String),
+    /// The database cannot be reached (connection refused or lost, pool exhausted
+    /// past its wait): the request may succeed later (503, not 500).
+    #[error("database unavailable: {0}")]
+    Unavailable(String),
     #[error("storage: {0}")]
     Other(String),
 }
@@ -178,6 +211,19 @@ pub struct RunRow {
     pub subjects: Vec<RunSubject>,
 }
 
+/// What [`Store::claim_run_subject`] found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Claim {
+    /// This subject is the caller's until its lease expires.
+    Subject(i64),
+    /// Pending subjects remain, all leased by other workers: ask again later (one of
+    /// them may die, and its lease then expires).
+    Wait,
+    /// Nothing is pending (or the run is no longer running); a running run has been
+    /// given its final status ("failed" if any subject failed, else "succeeded").
+    Done,
+}
+
 /// What [`Store::seed_if_empty`] did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SeedOutcome {
@@ -293,9 +339,21 @@ pub trait Store: Send + Sync {
     /// A run over the stale subjects ("pending") with the held-back ones recorded as
     /// "held", chosen in the run's own transaction so that no subject is both.
     fn create_run_for_stale(&self) -> Result<RunRow, StoreError>;
+    /// Records a subject's outcome, if it is still pending (a worker whose lease
+    /// expired and whose subject another worker finished changes nothing).
     fn finish_run_subject(&self, run_id: i64, subject: &RunSubject) -> Result<(), StoreError>;
+    /// Takes one pending subject of a running run whose lease is free or expired, for
+    /// `worker`, leased for `lease_s` seconds from now. Concurrent callers never get the
+    /// same subject while its lease lasts.
+    fn claim_run_subject(&self, run_id: i64, worker: &str, lease_s: f64) -> Result<Claim, StoreError>;
+    /// The newest running run, or (none running) a new run over the stale subjects as
+    /// [`Store::create_run_for_stale`]; serialised so that workers starting at once
+    /// all get the same run.
+    fn join_or_create_run(&self) -> Result<RunRow, StoreError>;
     fn finish_run(&self, run_id: i64, status: &str) -> Result<(), StoreError>;
     fn get_run(&self, run_id: i64) -> Result<RunRow, StoreError>;
-    /// Marks runs left "running" by a process that died as "interrupted"; returns how many.
+    /// Marks runs left "running" by a process that died as "interrupted"; returns how
+    /// many. Only for a store one process owns: on a shared store another replica may
+    /// be working on the run.
     fn interrupt_stale_runs(&self) -> Result<usize, StoreError>;
 }

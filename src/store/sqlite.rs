@@ -16,6 +16,7 @@ const MIGRATIONS: &[&str] = &[
     include_str!("../../migrations/0002_emg_processing.sql"),
     include_str!("../../migrations/0003_tuning_holds.sql"),
     include_str!("../../migrations/0004_token_lifecycle.sql"),
+    include_str!("../../migrations/0005_run_leases.sql"),
 ];
 
 const NOW: &str = "strftime('%Y-%m-%dT%H:%M:%fZ','now')";
@@ -748,10 +749,73 @@ impl Store for SqliteStore {
     fn finish_run_subject(&self, run_id: i64, s: &RunSubject) -> Result<(), StoreError> {
         let c = self.conn()?;
         c.execute(
-            "UPDATE tuning_run_subjects SET status = ?3, profile_id = ?4, error = ?5 WHERE run_id = ?1 AND subject_id = ?2",
+            "UPDATE tuning_run_subjects SET status = ?3, profile_id = ?4, error = ?5, lease_until = NULL
+             WHERE run_id = ?1 AND subject_id = ?2 AND status = 'pending'",
             params![run_id, s.subject_id, s.status, s.profile_id, s.error],
         )?;
         Ok(())
+    }
+
+    fn claim_run_subject(&self, run_id: i64, worker: &str, lease_s: f64) -> Result<Claim, StoreError> {
+        let mut c = self.conn()?;
+        // One writer at a time (BEGIN IMMEDIATE) stands in for PostgreSQL's SKIP LOCKED.
+        let tx = c.transaction_with_behavior(TransactionBehavior::Immediate)?;
+        let running: Option<String> = tx.query_row("SELECT status FROM tuning_runs WHERE id = ?1", [run_id], |r| r.get(0)).optional()?;
+        if running.as_deref() != Some("running") {
+            return Ok(Claim::Done);
+        }
+        let free: Option<i64> = tx
+            .query_row(
+                &format!(
+                    "SELECT subject_id FROM tuning_run_subjects WHERE run_id = ?1 AND status = 'pending'
+                       AND (lease_until IS NULL OR lease_until < {NOW}) ORDER BY subject_id LIMIT 1"
+                ),
+                [run_id],
+                |r| r.get(0),
+            )
+            .optional()?;
+        if let Some(subject_id) = free {
+            tx.execute(
+                "UPDATE tuning_run_subjects SET claimed_by = ?3, lease_until = strftime('%Y-%m-%dT%H:%M:%fZ', 'now', ?4)
+                 WHERE run_id = ?1 AND subject_id = ?2",
+                params![run_id, subject_id, worker, format!("{lease_s:+} seconds")],
+            )?;
+            tx.commit()?;
+            return Ok(Claim::Subject(subject_id));
+        }
+        let pending: i64 =
+            tx.query_row("SELECT count(*) FROM tuning_run_subjects WHERE run_id = ?1 AND status = 'pending'", [run_id], |r| r.get(0))?;
+        if pending > 0 {
+            return Ok(Claim::Wait);
+        }
+        tx.execute(
+            &format!(
+                "UPDATE tuning_runs SET finished_at = {NOW},
+                   status = CASE WHEN EXISTS (SELECT 1 FROM tuning_run_subjects WHERE run_id = ?1 AND status = 'failed') THEN 'failed' ELSE 'succeeded' END
+                 WHERE id = ?1 AND status = 'running'"
+            ),
+            [run_id],
+        )?;
+        tx.commit()?;
+        Ok(Claim::Done)
+    }
+
+    fn join_or_create_run(&self) -> Result<RunRow, StoreError> {
+        let mut c = self.conn()?;
+        let tx = c.transaction_with_behavior(TransactionBehavior::Immediate)?;
+        let running: Option<i64> =
+            tx.query_row("SELECT id FROM tuning_runs WHERE status = 'running' ORDER BY id DESC LIMIT 1", [], |r| r.get(0)).optional()?;
+        let id = match running {
+            Some(id) => id,
+            None => {
+                let stale = stale_in(&tx)?;
+                let held = holds_in(&tx)?;
+                insert_run(&tx, &stale, &held)?
+            }
+        };
+        tx.commit()?;
+        drop(c);
+        self.get_run(id)
     }
 
     fn finish_run(&self, run_id: i64, status: &str) -> Result<(), StoreError> {
@@ -788,7 +852,6 @@ impl Store for SqliteStore {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use serde_json::json;
 
     fn store() -> (SqliteStore, PathBuf) {
         let dir = std::env::temp_dir().join(format!("legforce-store-{}-{}", std::process::id(), rand_suffix()));
@@ -801,13 +864,9 @@ mod tests {
         getrandom::fill(&mut b).unwrap();
         u64::from_le_bytes(b)
     }
-    fn subject() -> NewSubject {
-        NewSubject {
-            name: Some("a".into()),
-            label: None,
-            anthropometry: Anthropometry { mass_kg: 70.0, stature_cm: 175.0, hip_to_hip_cm: 16.7, femur_cm: 42.0, leg_cm: 41.0 },
-        }
-    }
+
+    // The behaviour both backends share is tested on each by tests/store_suite.rs;
+    // what is SQLite's own (WAL, user_version, upgrading an old file) is tested here.
 
     #[test]
     fn migrations_are_applied_once_and_wal_is_on() {
@@ -821,88 +880,11 @@ mod tests {
         assert_eq!(mode, "wal");
     }
 
-    #[test]
-    fn profiles_version_up_and_stale_insert_is_skipped() {
-        let (s, _dir) = store();
-        let sub = s.create_subject(&subject()).unwrap();
-        let (sess, _) = s.create_session(sub.id, None, &json!({}), None, None).unwrap();
-        assert_eq!(s.stale_subjects().unwrap(), vec![sub.id]);
-        let p = NewProfile {
-            session_ids: vec![sess.id],
-            basis_session_id: sess.id,
-            group_factors: json!({}),
-            tuning: json!({}),
-            tuning_run_id: None,
-        };
-        assert_eq!(s.insert_profile(sub.id, &p, true).unwrap().unwrap().version, 1);
-        assert!(s.insert_profile(sub.id, &p, true).unwrap().is_none());
-        assert!(s.stale_subjects().unwrap().is_empty());
-        assert_eq!(s.insert_profile(sub.id, &p, false).unwrap().unwrap().version, 2);
-        assert_eq!(s.current_profile(sub.id).unwrap().unwrap().version, 2);
-    }
-
     fn hold_on_current_data(s: &SqliteStore, subject_id: i64, reason: &str) -> TuningHold {
         let sub = s.get_subject(subject_id).unwrap();
         let session_id = s.newest_session(subject_id).unwrap().map(|x| x.id);
         let stamp = DataStamp { subject_updated_at: sub.updated_at, anthropometry: sub.anthropometry, session_id };
         s.hold_subject(&NewHold { subject_id, reason: reason.into(), run_id: None, stamp }).unwrap()
-    }
-
-    fn held_ids(s: &SqliteStore) -> Vec<i64> {
-        s.held_subjects().unwrap().iter().map(|h| h.subject_id).collect()
-    }
-
-    #[test]
-    fn a_hold_lasts_exactly_while_the_data_it_failed_on_are_unchanged() {
-        let (s, dir) = store();
-        let sub = s.create_subject(&subject()).unwrap();
-        let other = s.create_subject(&subject()).unwrap();
-        let (sess, _) = s.create_session(sub.id, None, &json!({}), None, None).unwrap();
-        s.create_session(other.id, None, &json!({}), None, None).unwrap();
-
-        let h = hold_on_current_data(&s, sub.id, "mass_kg: 10 kg is outside 20 to 300 kg");
-        assert_eq!(h.stamp.session_id, Some(sess.id));
-        assert_eq!(held_ids(&s), vec![sub.id]);
-        assert_eq!(s.stale_subjects().unwrap(), vec![other.id], "a held subject is not stale for runs");
-        let run = s.create_run_for_stale().unwrap();
-        let rows: Vec<_> = run.subjects.iter().map(|r| (r.subject_id, r.status.as_str(), r.error.as_deref(), r.held_since.as_deref())).collect();
-        assert_eq!(rows, vec![(sub.id, "held", Some(h.reason.as_str()), Some(h.failed_at.as_str())), (other.id, "pending", None, None)]);
-
-        // A new session voids it.
-        s.create_session(sub.id, None, &json!({}), None, None).unwrap();
-        assert!(held_ids(&s).is_empty());
-        assert_eq!(s.stale_subjects().unwrap(), vec![sub.id, other.id]);
-
-        // A PUT voids it, even one that leaves the values as they were (sleep: updated_at
-        // has millisecond resolution, and the PUT must come at a later millisecond).
-        hold_on_current_data(&s, sub.id, "again");
-        assert_eq!(held_ids(&s), vec![sub.id]);
-        std::thread::sleep(std::time::Duration::from_millis(5));
-        s.update_subject(sub.id, &subject()).unwrap();
-        assert!(held_ids(&s).is_empty());
-
-        // An edit by SQL that does not touch updated_at voids it too.
-        hold_on_current_data(&s, sub.id, "again");
-        let raw = Connection::open(dir.join("t.db")).unwrap();
-        raw.execute("UPDATE subjects SET mass_kg = 71 WHERE id = ?1", [sub.id]).unwrap();
-        assert!(held_ids(&s).is_empty());
-
-        // A stored profile deletes it, whatever it was stamped with; so does deleting the subject.
-        hold_on_current_data(&s, sub.id, "again");
-        let newest = s.newest_session(sub.id).unwrap().unwrap().id;
-        let p = NewProfile { session_ids: vec![newest], basis_session_id: newest, group_factors: json!({}), tuning: json!({}), tuning_run_id: None };
-        s.insert_profile(sub.id, &p, false).unwrap();
-        let holds_rows = |raw: &Connection| raw.query_row("SELECT count(*) FROM tuning_holds", [], |r| r.get::<_, i64>(0)).unwrap();
-        assert_eq!(holds_rows(&raw), 0);
-        hold_on_current_data(&s, other.id, "x");
-        s.delete_subject(other.id).unwrap();
-        assert_eq!(holds_rows(&raw), 0);
-        assert!(matches!(hold_with_any_stamp(&s, other.id), Err(StoreError::NotFound { .. })));
-    }
-
-    fn hold_with_any_stamp(s: &SqliteStore, subject_id: i64) -> Result<TuningHold, StoreError> {
-        let stamp = DataStamp { subject_updated_at: String::new(), anthropometry: subject().anthropometry, session_id: None };
-        s.hold_subject(&NewHold { subject_id, reason: "x".into(), run_id: None, stamp })
     }
 
     #[test]
@@ -934,19 +916,5 @@ mod tests {
         assert_eq!(s.stale_subjects().unwrap(), vec![1]);
         hold_on_current_data(&s, 1, "mass_kg: 10 kg is outside 20 to 300 kg");
         assert!(s.stale_subjects().unwrap().is_empty());
-    }
-
-    #[test]
-    fn idempotency_key_replays_and_refuses_a_different_body() {
-        let (s, _dir) = store();
-        let sub = s.create_subject(&subject()).unwrap();
-        let k = Idempotency { scope: "x".into(), key: "k1".into(), request_hash: "h1".into() };
-        let (a, replay_a) = s.create_session(sub.id, None, &json!({"a":1}), None, Some(&k)).unwrap();
-        let (b, replay_b) = s.create_session(sub.id, None, &json!({"a":1}), None, Some(&k)).unwrap();
-        assert!(!replay_a && replay_b);
-        assert_eq!(a, b);
-        let k2 = Idempotency { request_hash: "h2".into(), ..k };
-        assert!(matches!(s.create_session(sub.id, None, &json!({"a":2}), None, Some(&k2)), Err(StoreError::IdempotencyMismatch { .. })));
-        assert_eq!(s.list_sessions(sub.id, 0, 10).unwrap().len(), 1);
     }
 }
