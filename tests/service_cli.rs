@@ -397,7 +397,7 @@ fn two_processes_opening_a_new_database_at_once_get_one_schema() {
         }
         let c = rusqlite::Connection::open(&db).unwrap();
         let version: i64 = c.query_row("PRAGMA user_version", [], |r| r.get(0)).unwrap();
-        assert_eq!(version, 4, "round {round}");
+        assert_eq!(version, 5, "round {round}"); // schema 5: run leases (migrations/0005_run_leases.sql)
         let tables: i64 = c.query_row("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'subjects'", [], |r| r.get(0)).unwrap();
         assert_eq!(tables, 1);
         let tokens: i64 = c.query_row("SELECT count(*) FROM tokens", [], |r| r.get(0)).unwrap();
