@@ -41,14 +41,32 @@ const RUN_LOCK: i64 = 0x6c65_6767;
 /// Connections per process, unless `LEGFORCE_PG_POOL_SIZE` says otherwise.
 pub const DEFAULT_POOL_SIZE: u32 = 8;
 /// How long a call waits for a pooled connection (or a new one) before answering
-/// Unavailable: long enough for a burst, short enough that a lost server gives a
-/// 503 within the request rather than a hang.
-pub const CONNECT_WAIT: Duration = Duration::from_secs(2);
+/// Unavailable: long enough for a burst (a query here takes about a millisecond, so
+/// the pool turns over hundreds of times in it), short enough that a lost server gives
+/// a 503 within the request rather than a hang.
+pub const CONNECT_WAIT: Duration = Duration::from_secs(1);
+/// The wait of [`Store::ping`] (`/readyz`): a load balancer's probe learns of a lost
+/// server within half a second.
+pub const PING_WAIT: Duration = Duration::from_millis(500);
 
 type Pool = r2d2::Pool<PostgresConnectionManager<NoTls>>;
 
 pub struct PostgresStore {
-    pool: Pool,
+    /// `Some` until drop.
+    pool: Option<Pool>,
+}
+
+impl Drop for PostgresStore {
+    /// The synchronous client closes a connection by blocking on its own runtime, which
+    /// tokio forbids on an async worker (where the service's last handle on the store
+    /// may go, at shutdown): there, the pool is closed on a plain thread.
+    fn drop(&mut self) {
+        if let Some(pool) = self.pool.take() {
+            if tokio::runtime::Handle::try_current().is_ok() {
+                let _ = std::thread::spawn(move || drop(pool)).join();
+            }
+        }
+    }
 }
 
 /// The URL with its password replaced by `***`, for logs.
@@ -104,7 +122,7 @@ impl From<::postgres::Error> for StoreError {
 
 impl From<r2d2::Error> for StoreError {
     fn from(e: r2d2::Error) -> StoreError {
-        StoreError::Unavailable(format!("no database connection within {} s: {e}", CONNECT_WAIT.as_secs()))
+        StoreError::Unavailable(format!("no database connection in time: {e}"))
     }
 }
 
@@ -366,13 +384,17 @@ impl PostgresStore {
             .error_handler(Box::new(LogErrors))
             .build(manager)
             .map_err(|e| StoreError::Unavailable(format!("{}: {e}", redact_url(url))))?;
-        let store = PostgresStore { pool };
+        let store = PostgresStore { pool: Some(pool) };
         migrate(&mut *store.conn()?)?;
         Ok(store)
     }
 
+    fn pool(&self) -> &Pool {
+        self.pool.as_ref().expect("present until drop")
+    }
+
     fn conn(&self) -> Result<r2d2::PooledConnection<PostgresConnectionManager<NoTls>>, StoreError> {
-        Ok(self.pool.get()?)
+        Ok(self.pool().get()?)
     }
 }
 
@@ -392,7 +414,7 @@ fn snapshot(c: &mut Client) -> Result<Transaction<'_>, ::postgres::Error> {
 
 impl Store for PostgresStore {
     fn ping(&self) -> Result<(), StoreError> {
-        let one: i32 = self.conn()?.query_one("SELECT 1", &[])?.get(0);
+        let one: i32 = self.pool().get_timeout(PING_WAIT)?.query_one("SELECT 1", &[])?.get(0);
         debug_assert_eq!(one, 1);
         Ok(())
     }
