@@ -7,6 +7,11 @@
 # directory, creates a read token, and drives POST /v1/predictions (the study's mean
 # subject request) and GET /healthz. Uses `oha` when it is on PATH (cargo install oha),
 # else the bundled generator (examples/loadgen.rs). Stops the server it started.
+# Then the store-bound requests: GET /v1/subjects (token check and one page) and
+# POST /v1/subjects (a committed write each).
+#
+# LOADTEST_DB=postgres://... runs the same on a PostgreSQL database instead of the
+# temporary SQLite file (a scratch database: the write phase adds REQUESTS subjects).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 N=${1:-2000}; C=${2:-4}; T=${3:-60}
@@ -15,8 +20,10 @@ ADDR=127.0.0.1:$PORT
 WORK=$(mktemp -d /tmp/legforce-load.XXXXXX)
 cargo build --release --quiet --bin legforce --example loadgen
 BIN=target/release/legforce
-TOKEN=$($BIN token create --scope read --db "$WORK/load.db")
-$BIN serve --addr "$ADDR" --db "$WORK/load.db" >"$WORK/serve.out" 2>"$WORK/serve.log" &
+DB=${LOADTEST_DB:-$WORK/load.db}
+TOKEN=$($BIN token create --scope read --db "$DB")
+WTOKEN=$($BIN token create --scope write --db "$DB")
+$BIN serve --addr "$ADDR" --db "$DB" --seed-subjects >"$WORK/serve.out" 2>"$WORK/serve.log" &
 PID=$!
 trap 'kill -TERM $PID 2>/dev/null || true; wait $PID 2>/dev/null || true' EXIT
 for _ in $(seq 50); do grep -q listening "$WORK/serve.out" 2>/dev/null && break; sleep 0.1; done
@@ -46,3 +53,8 @@ echo "== GET /healthz alone ($N requests)"
 target/release/examples/loadgen --url "http://$ADDR/healthz" --requests "$N" --concurrency "$C" --max-seconds "$T"
 echo "== solve times from /metrics"
 curl -s -H "Authorization: Bearer $TOKEN" "http://$ADDR/metrics" | grep -E '^legforce_solve_seconds_(sum|count)' || true
+echo "== GET /v1/subjects?limit=12 ($N requests, concurrency $C): store-bound reads"
+target/release/examples/loadgen --url "http://$ADDR/v1/subjects?limit=12" --token "$TOKEN" --requests "$N" --concurrency "$C" --max-seconds "$T"
+echo '{"name":"load","anthropometry":{"mass_kg":74.4,"stature_cm":178.4,"hip_to_hip_cm":16.7,"femur_cm":42.8,"leg_cm":41.2}}' >"$WORK/subject.json"
+echo "== POST /v1/subjects ($N requests, concurrency $C): store-bound committed writes"
+target/release/examples/loadgen --url "http://$ADDR/v1/subjects" --token "$WTOKEN" --body "$WORK/subject.json" --requests "$N" --concurrency "$C" --max-seconds "$T"
