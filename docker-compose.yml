@@ -3,7 +3,7 @@
 # engine there); written to the conventions of the Dockerfile.
 #
 #   docker compose up -d db api1 api2
-#   docker compose run --rm api1 token create --scope admin --db "$LEGFORCE_DB"
+#   docker compose run --rm api1 token create --scope admin    # --db from LEGFORCE_DB
 #   docker compose run --rm retune            # nightly, from cron; several at once share the run
 #
 # Put a load balancer in front of api1 and api2 (ports 8081, 8082 here), with
