@@ -13,6 +13,8 @@ from .case_risk import CaseRisk
 from .coordinate import Coordinate
 from .coordinate_values import CoordinateValues
 from .criterion_name import CriterionName
+from .emg_bound_relaxed import EmgBoundRelaxed
+from .emg_channel_use import EmgChannelUse
 from .emg_manifest_dto import EmgManifestDto
 from .emg_manifest_dto_channels import EmgManifestDtoChannels
 from .emg_manifest_dto_channels_additional_property import EmgManifestDtoChannelsAdditionalProperty
@@ -21,23 +23,32 @@ from .emg_max_entry import EmgMaxEntry
 from .emg_processing import EmgProcessing
 from .emg_processing_channel_max import EmgProcessingChannelMax
 from .emg_recording_dto import EmgRecordingDto
+from .emg_session_used import EmgSessionUsed
 from .emg_source import EmgSource
+from .emg_track import EmgTrack
 from .emg_trial_result import EmgTrialResult
 from .emg_trial_result_activation import EmgTrialResultActivation
 from .emg_upload_input import EmgUploadInput
 from .emg_upload_input_files import EmgUploadInputFiles
+from .emg_use import EmgUse
+from .emg_used import EmgUsed
 from .equations import Equations
 from .field_problem import FieldProblem
 from .file_source import FileSource
 from .file_units import FileUnits
 from .force_risk import ForceRisk
+from .geometry_body import GeometryBody
+from .geometry_muscle import GeometryMuscle
 from .group import Group
 from .group_factors import GroupFactors
 from .health import Health
 from .injury_risk_request import InjuryRiskRequest
 from .injury_risk_response import InjuryRiskResponse
+from .leg_geometry import LegGeometry
+from .leg_geometry_request import LegGeometryRequest
 from .load_body import LoadBody
 from .load_case_request import LoadCaseRequest
+from .load_case_request_emg_type_0 import LoadCaseRequestEmgType0
 from .load_input import LoadInput
 from .model_convention import ModelConvention
 from .model_coordinate import ModelCoordinate
@@ -63,6 +74,9 @@ from .per_side_b_tree_map_string_f64_right import PerSideBTreeMapStringF64Right
 from .per_side_coordinate_values import PerSideCoordinateValues
 from .per_side_coordinate_values_left import PerSideCoordinateValuesLeft
 from .per_side_coordinate_values_right import PerSideCoordinateValuesRight
+from .per_side_emg_leg import PerSideEmgLeg
+from .per_side_emg_leg_left import PerSideEmgLegLeft
+from .per_side_emg_leg_right import PerSideEmgLegRight
 from .per_side_joint_forces import PerSideJointForces
 from .per_side_joint_forces_left import PerSideJointForcesLeft
 from .per_side_joint_forces_right import PerSideJointForcesRight
@@ -111,6 +125,7 @@ from .subject_page import SubjectPage
 from .support_model import SupportModel
 from .task import Task
 from .task_request import TaskRequest
+from .task_request_emg_type_0 import TaskRequestEmgType0
 from .token_created import TokenCreated
 from .token_info import TokenInfo
 from .token_input import TokenInput
@@ -143,6 +158,8 @@ __all__ = (
     "Coordinate",
     "CoordinateValues",
     "CriterionName",
+    "EmgBoundRelaxed",
+    "EmgChannelUse",
     "EmgManifestDto",
     "EmgManifestDtoChannels",
     "EmgManifestDtoChannelsAdditionalProperty",
@@ -151,23 +168,32 @@ __all__ = (
     "EmgProcessing",
     "EmgProcessingChannelMax",
     "EmgRecordingDto",
+    "EmgSessionUsed",
     "EmgSource",
+    "EmgTrack",
     "EmgTrialResult",
     "EmgTrialResultActivation",
     "EmgUploadInput",
     "EmgUploadInputFiles",
+    "EmgUse",
+    "EmgUsed",
     "Equations",
     "FieldProblem",
     "FileSource",
     "FileUnits",
     "ForceRisk",
+    "GeometryBody",
+    "GeometryMuscle",
     "Group",
     "GroupFactors",
     "Health",
     "InjuryRiskRequest",
     "InjuryRiskResponse",
+    "LegGeometry",
+    "LegGeometryRequest",
     "LoadBody",
     "LoadCaseRequest",
+    "LoadCaseRequestEmgType0",
     "LoadInput",
     "ModelConvention",
     "ModelCoordinate",
@@ -193,6 +219,9 @@ __all__ = (
     "PerSideCoordinateValues",
     "PerSideCoordinateValuesLeft",
     "PerSideCoordinateValuesRight",
+    "PerSideEmgLeg",
+    "PerSideEmgLegLeft",
+    "PerSideEmgLegRight",
     "PerSideJointForces",
     "PerSideJointForcesLeft",
     "PerSideJointForcesRight",
@@ -241,6 +270,7 @@ __all__ = (
     "SupportModel",
     "Task",
     "TaskRequest",
+    "TaskRequestEmgType0",
     "TokenCreated",
     "TokenInfo",
     "TokenInput",

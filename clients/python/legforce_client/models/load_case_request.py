@@ -7,6 +7,7 @@ from attrs import define as _attrs_define
 
 from ..models.coordinate import Coordinate
 from ..models.criterion_name import CriterionName
+from ..models.emg_use import EmgUse
 from ..models.profile_selector_type_0 import ProfileSelectorType0
 from ..models.seat_model import SeatModel
 from ..types import UNSET, Unset
@@ -14,6 +15,7 @@ from ..types import UNSET, Unset
 if TYPE_CHECKING:
     from ..models.anthropometry import Anthropometry
     from ..models.bounds import Bounds
+    from ..models.load_case_request_emg_type_0 import LoadCaseRequestEmgType0
     from ..models.load_input import LoadInput
     from ..models.model_postures import ModelPostures
     from ..models.seed_posture import SeedPosture
@@ -37,6 +39,9 @@ class LoadCaseRequest:
             criterion (CriterionName | Unset): The recruitment criterion: min/max (the study's), min/max lexicographic
                 (min/max repeated on the muscles below the top level), or the sum of
                 activations to the `power` (2 or 3).
+            emg (LoadCaseRequestEmgType0 | None | Unset): Per study EMG channel: the measured activation, a fraction of the
+                channel's maximum, 0 to 1.
+            emg_use (EmgUse | None | Unset):
             gravity (bool | None | Unset):
             pelvis_tilt_deg (float | None | Unset): Pelvis tilt about world Z from upright, degrees (default 0; -90 to 90).
             power (int | None | Unset):
@@ -47,17 +52,22 @@ class LoadCaseRequest:
             seat_point_fraction (float | None | Unset): With the seat: where it pushes, as a fraction of the way from the
                 hip centre
                 to the knee centre (default 0.5, mid-thigh; 0.1 to 1).
+            session_id (int | None | Unset): Service only, with `subject_id` and `trial`: a stored session of that subject
+                whose EMG for `trial` stands in for `emg`.
             strength (None | Strength | Unset):
             subject (Anthropometry | None | Unset):
             subject_id (int | None | Unset):
             supports (list[Coordinate] | None | Unset): Coordinates held by free reactions (default hip_adduction and
                 hip_rotation).
+            trial (None | str | Unset): With `session_id`: the session's trial (test name, e.g. one_foot_braking_max_120).
     """
 
     loads: list[LoadInput]
     posture: ModelPostures | SeedPosture
     bounds: Bounds | None | Unset = UNSET
     criterion: CriterionName | Unset = UNSET
+    emg: LoadCaseRequestEmgType0 | None | Unset = UNSET
+    emg_use: EmgUse | None | Unset = UNSET
     gravity: bool | None | Unset = UNSET
     pelvis_tilt_deg: float | None | Unset = UNSET
     power: int | None | Unset = UNSET
@@ -65,14 +75,17 @@ class LoadCaseRequest:
     seat: None | SeatModel | Unset = UNSET
     seat_friction: float | None | Unset = UNSET
     seat_point_fraction: float | None | Unset = UNSET
+    session_id: int | None | Unset = UNSET
     strength: None | Strength | Unset = UNSET
     subject: Anthropometry | None | Unset = UNSET
     subject_id: int | None | Unset = UNSET
     supports: list[Coordinate] | None | Unset = UNSET
+    trial: None | str | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.anthropometry import Anthropometry  # noqa: PLC0415
         from ..models.bounds import Bounds  # noqa: PLC0415
+        from ..models.load_case_request_emg_type_0 import LoadCaseRequestEmgType0  # noqa: PLC0415
         from ..models.seed_posture import SeedPosture  # noqa: PLC0415
         from ..models.strength import Strength  # noqa: PLC0415
 
@@ -98,6 +111,22 @@ class LoadCaseRequest:
         criterion: str | Unset = UNSET
         if not isinstance(self.criterion, Unset):
             criterion = self.criterion.value
+
+        emg: dict[str, Any] | None | Unset
+        if isinstance(self.emg, Unset):
+            emg = UNSET
+        elif isinstance(self.emg, LoadCaseRequestEmgType0):
+            emg = self.emg.to_dict()
+        else:
+            emg = self.emg
+
+        emg_use: None | str | Unset
+        if isinstance(self.emg_use, Unset):
+            emg_use = UNSET
+        elif isinstance(self.emg_use, EmgUse):
+            emg_use = self.emg_use.value
+        else:
+            emg_use = self.emg_use
 
         gravity: bool | None | Unset
         if isinstance(self.gravity, Unset):
@@ -145,6 +174,12 @@ class LoadCaseRequest:
         else:
             seat_point_fraction = self.seat_point_fraction
 
+        session_id: int | None | Unset
+        if isinstance(self.session_id, Unset):
+            session_id = UNSET
+        else:
+            session_id = self.session_id
+
         strength: dict[str, Any] | None | Unset
         if isinstance(self.strength, Unset):
             strength = UNSET
@@ -179,6 +214,12 @@ class LoadCaseRequest:
         else:
             supports = self.supports
 
+        trial: None | str | Unset
+        if isinstance(self.trial, Unset):
+            trial = UNSET
+        else:
+            trial = self.trial
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -191,6 +232,10 @@ class LoadCaseRequest:
             field_dict["bounds"] = bounds
         if criterion is not UNSET:
             field_dict["criterion"] = criterion
+        if emg is not UNSET:
+            field_dict["emg"] = emg
+        if emg_use is not UNSET:
+            field_dict["emg_use"] = emg_use
         if gravity is not UNSET:
             field_dict["gravity"] = gravity
         if pelvis_tilt_deg is not UNSET:
@@ -205,6 +250,8 @@ class LoadCaseRequest:
             field_dict["seat_friction"] = seat_friction
         if seat_point_fraction is not UNSET:
             field_dict["seat_point_fraction"] = seat_point_fraction
+        if session_id is not UNSET:
+            field_dict["session_id"] = session_id
         if strength is not UNSET:
             field_dict["strength"] = strength
         if subject is not UNSET:
@@ -213,6 +260,8 @@ class LoadCaseRequest:
             field_dict["subject_id"] = subject_id
         if supports is not UNSET:
             field_dict["supports"] = supports
+        if trial is not UNSET:
+            field_dict["trial"] = trial
 
         return field_dict
 
@@ -220,6 +269,7 @@ class LoadCaseRequest:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.anthropometry import Anthropometry  # noqa: PLC0415
         from ..models.bounds import Bounds  # noqa: PLC0415
+        from ..models.load_case_request_emg_type_0 import LoadCaseRequestEmgType0  # noqa: PLC0415
         from ..models.load_input import LoadInput  # noqa: PLC0415
         from ..models.model_postures import ModelPostures  # noqa: PLC0415
         from ..models.seed_posture import SeedPosture  # noqa: PLC0415
@@ -273,6 +323,40 @@ class LoadCaseRequest:
             criterion = UNSET
         else:
             criterion = CriterionName(_criterion)
+
+        def _parse_emg(data: object) -> LoadCaseRequestEmgType0 | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                emg_type_0 = LoadCaseRequestEmgType0.from_dict(data)
+
+                return emg_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(LoadCaseRequestEmgType0 | None | Unset, data)
+
+        emg = _parse_emg(d.pop("emg", UNSET))
+
+        def _parse_emg_use(data: object) -> EmgUse | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                emg_use_type_1 = EmgUse(data)
+
+                return emg_use_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(EmgUse | None | Unset, data)
+
+        emg_use = _parse_emg_use(d.pop("emg_use", UNSET))
 
         def _parse_gravity(data: object) -> bool | None | Unset:
             if data is None:
@@ -353,6 +437,15 @@ class LoadCaseRequest:
 
         seat_point_fraction = _parse_seat_point_fraction(d.pop("seat_point_fraction", UNSET))
 
+        def _parse_session_id(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        session_id = _parse_session_id(d.pop("session_id", UNSET))
+
         def _parse_strength(data: object) -> None | Strength | Unset:
             if data is None:
                 return data
@@ -418,11 +511,22 @@ class LoadCaseRequest:
 
         supports = _parse_supports(d.pop("supports", UNSET))
 
+        def _parse_trial(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        trial = _parse_trial(d.pop("trial", UNSET))
+
         load_case_request = cls(
             loads=loads,
             posture=posture,
             bounds=bounds,
             criterion=criterion,
+            emg=emg,
+            emg_use=emg_use,
             gravity=gravity,
             pelvis_tilt_deg=pelvis_tilt_deg,
             power=power,
@@ -430,10 +534,12 @@ class LoadCaseRequest:
             seat=seat,
             seat_friction=seat_friction,
             seat_point_fraction=seat_point_fraction,
+            session_id=session_id,
             strength=strength,
             subject=subject,
             subject_id=subject_id,
             supports=supports,
+            trial=trial,
         )
 
         return load_case_request

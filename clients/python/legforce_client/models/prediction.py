@@ -11,6 +11,7 @@ from ..models.task import Task
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.emg_used import EmgUsed
     from ..models.muscle_force import MuscleForce
     from ..models.per_side_b_tree_map_string_f64 import PerSideBTreeMapStringF64
     from ..models.per_side_coordinate_values import PerSideCoordinateValues
@@ -44,6 +45,7 @@ class Prediction:
         supports_nm (PerSideBTreeMapStringF64): A value per leg; a leg not solved is left out.
         within_strength (bool): Whether every muscle stays within its strength (max_activation <= 1, to 1e-6):
             false means the strengths given cannot produce the loads in this posture.
+        emg (EmgUsed | None | Unset):
         plate_reactions (None | PerSidePlateReactions | Unset):
         power (int | None | Unset): The polynomial criterion's power.
         profile_used (None | ProfileUsed | Unset):
@@ -62,6 +64,7 @@ class Prediction:
     solver: SolverInfo
     supports_nm: PerSideBTreeMapStringF64
     within_strength: bool
+    emg: EmgUsed | None | Unset = UNSET
     plate_reactions: None | PerSidePlateReactions | Unset = UNSET
     power: int | None | Unset = UNSET
     profile_used: None | ProfileUsed | Unset = UNSET
@@ -71,6 +74,7 @@ class Prediction:
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.emg_used import EmgUsed  # noqa: PLC0415
         from ..models.per_side_plate_reactions import PerSidePlateReactions  # noqa: PLC0415
         from ..models.per_side_seat_reactions import PerSideSeatReactions  # noqa: PLC0415
         from ..models.profile_used import ProfileUsed  # noqa: PLC0415
@@ -98,6 +102,14 @@ class Prediction:
         supports_nm = self.supports_nm.to_dict()
 
         within_strength = self.within_strength
+
+        emg: dict[str, Any] | None | Unset
+        if isinstance(self.emg, Unset):
+            emg = UNSET
+        elif isinstance(self.emg, EmgUsed):
+            emg = self.emg.to_dict()
+        else:
+            emg = self.emg
 
         plate_reactions: dict[str, Any] | None | Unset
         if isinstance(self.plate_reactions, Unset):
@@ -161,6 +173,8 @@ class Prediction:
                 "within_strength": within_strength,
             }
         )
+        if emg is not UNSET:
+            field_dict["emg"] = emg
         if plate_reactions is not UNSET:
             field_dict["plate_reactions"] = plate_reactions
         if power is not UNSET:
@@ -178,6 +192,7 @@ class Prediction:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.emg_used import EmgUsed  # noqa: PLC0415
         from ..models.muscle_force import MuscleForce  # noqa: PLC0415
         from ..models.per_side_b_tree_map_string_f64 import PerSideBTreeMapStringF64  # noqa: PLC0415
         from ..models.per_side_coordinate_values import PerSideCoordinateValues  # noqa: PLC0415
@@ -214,6 +229,23 @@ class Prediction:
         supports_nm = PerSideBTreeMapStringF64.from_dict(d.pop("supports_Nm"))
 
         within_strength = d.pop("within_strength")
+
+        def _parse_emg(data: object) -> EmgUsed | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                emg_type_1 = EmgUsed.from_dict(data)
+
+                return emg_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(EmgUsed | None | Unset, data)
+
+        emg = _parse_emg(d.pop("emg", UNSET))
 
         def _parse_plate_reactions(data: object) -> None | PerSidePlateReactions | Unset:
             if data is None:
@@ -320,6 +352,7 @@ class Prediction:
             solver=solver,
             supports_nm=supports_nm,
             within_strength=within_strength,
+            emg=emg,
             plate_reactions=plate_reactions,
             power=power,
             profile_used=profile_used,

@@ -7,6 +7,7 @@ from attrs import define as _attrs_define
 
 from ..models.coordinate import Coordinate
 from ..models.criterion_name import CriterionName
+from ..models.emg_use import EmgUse
 from ..models.profile_selector_type_0 import ProfileSelectorType0
 from ..models.seat_model import SeatModel
 from ..models.support_model import SupportModel
@@ -20,6 +21,7 @@ if TYPE_CHECKING:
     from ..models.pedal import Pedal
     from ..models.seed_posture import SeedPosture
     from ..models.strength import Strength
+    from ..models.task_request_emg_type_0 import TaskRequestEmgType0
 
 
 T = TypeVar("T", bound="TaskRequest")
@@ -44,6 +46,9 @@ class TaskRequest:
             criterion (CriterionName | Unset): The recruitment criterion: min/max (the study's), min/max lexicographic
                 (min/max repeated on the muscles below the top level), or the sum of
                 activations to the `power` (2 or 3).
+            emg (None | TaskRequestEmgType0 | Unset): Per study EMG channel: the measured activation, a fraction of the
+                channel's maximum, 0 to 1.
+            emg_use (EmgUse | None | Unset):
             foot_centre_calcn_m (list[float] | None | Unset): The foot centre where the pedal load acts, in the right
                 calcaneus frame, m (default [0.12, -0.01, 0]; the left foot's is its mirror image; within 0.3 m).
             gravity (bool | None | Unset): Whether the leg's weight acts (default true).
@@ -57,11 +62,14 @@ class TaskRequest:
                 to the knee centre (default 0.5, mid-thigh; 0.1 to 1).
             seatback_deg (float | None | Unset): Seatback angle from the horizontal seat, degrees (default 100, the study's;
                 60 to 150).
+            session_id (int | None | Unset): Service only, with `subject_id` and `trial`: a stored session of that subject
+                whose EMG for `trial` stands in for `emg`.
             strength (None | Strength | Unset):
             subject (Anthropometry | None | Unset):
             subject_id (int | None | Unset): Service only: a stored subject, whose anthropometry and strength profile
                 (`profile`) stand in for `subject` and `strength`.
             supports (list[Coordinate] | None | SupportModel | Unset):
+            trial (None | str | Unset): With `session_id`: the session's trial (test name, e.g. one_foot_braking_max_120).
     """
 
     pedal: Pedal
@@ -69,6 +77,8 @@ class TaskRequest:
     task: Task
     bounds: Bounds | None | Unset = UNSET
     criterion: CriterionName | Unset = UNSET
+    emg: None | TaskRequestEmgType0 | Unset = UNSET
+    emg_use: EmgUse | None | Unset = UNSET
     foot_centre_calcn_m: list[float] | None | Unset = UNSET
     gravity: bool | None | Unset = UNSET
     power: int | None | Unset = UNSET
@@ -77,16 +87,19 @@ class TaskRequest:
     seat_friction: float | None | Unset = UNSET
     seat_point_fraction: float | None | Unset = UNSET
     seatback_deg: float | None | Unset = UNSET
+    session_id: int | None | Unset = UNSET
     strength: None | Strength | Unset = UNSET
     subject: Anthropometry | None | Unset = UNSET
     subject_id: int | None | Unset = UNSET
     supports: list[Coordinate] | None | SupportModel | Unset = UNSET
+    trial: None | str | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.anthropometry import Anthropometry  # noqa: PLC0415
         from ..models.bounds import Bounds  # noqa: PLC0415
         from ..models.seed_posture import SeedPosture  # noqa: PLC0415
         from ..models.strength import Strength  # noqa: PLC0415
+        from ..models.task_request_emg_type_0 import TaskRequestEmgType0  # noqa: PLC0415
 
         pedal = self.pedal.to_dict()
 
@@ -109,6 +122,22 @@ class TaskRequest:
         criterion: str | Unset = UNSET
         if not isinstance(self.criterion, Unset):
             criterion = self.criterion.value
+
+        emg: dict[str, Any] | None | Unset
+        if isinstance(self.emg, Unset):
+            emg = UNSET
+        elif isinstance(self.emg, TaskRequestEmgType0):
+            emg = self.emg.to_dict()
+        else:
+            emg = self.emg
+
+        emg_use: None | str | Unset
+        if isinstance(self.emg_use, Unset):
+            emg_use = UNSET
+        elif isinstance(self.emg_use, EmgUse):
+            emg_use = self.emg_use.value
+        else:
+            emg_use = self.emg_use
 
         foot_centre_calcn_m: list[float] | None | Unset
         if isinstance(self.foot_centre_calcn_m, Unset):
@@ -165,6 +194,12 @@ class TaskRequest:
         else:
             seatback_deg = self.seatback_deg
 
+        session_id: int | None | Unset
+        if isinstance(self.session_id, Unset):
+            session_id = UNSET
+        else:
+            session_id = self.session_id
+
         strength: dict[str, Any] | None | Unset
         if isinstance(self.strength, Unset):
             strength = UNSET
@@ -201,6 +236,12 @@ class TaskRequest:
         else:
             supports = self.supports
 
+        trial: None | str | Unset
+        if isinstance(self.trial, Unset):
+            trial = UNSET
+        else:
+            trial = self.trial
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -214,6 +255,10 @@ class TaskRequest:
             field_dict["bounds"] = bounds
         if criterion is not UNSET:
             field_dict["criterion"] = criterion
+        if emg is not UNSET:
+            field_dict["emg"] = emg
+        if emg_use is not UNSET:
+            field_dict["emg_use"] = emg_use
         if foot_centre_calcn_m is not UNSET:
             field_dict["foot_centre_calcn_m"] = foot_centre_calcn_m
         if gravity is not UNSET:
@@ -230,6 +275,8 @@ class TaskRequest:
             field_dict["seat_point_fraction"] = seat_point_fraction
         if seatback_deg is not UNSET:
             field_dict["seatback_deg"] = seatback_deg
+        if session_id is not UNSET:
+            field_dict["session_id"] = session_id
         if strength is not UNSET:
             field_dict["strength"] = strength
         if subject is not UNSET:
@@ -238,6 +285,8 @@ class TaskRequest:
             field_dict["subject_id"] = subject_id
         if supports is not UNSET:
             field_dict["supports"] = supports
+        if trial is not UNSET:
+            field_dict["trial"] = trial
 
         return field_dict
 
@@ -249,6 +298,7 @@ class TaskRequest:
         from ..models.pedal import Pedal  # noqa: PLC0415
         from ..models.seed_posture import SeedPosture  # noqa: PLC0415
         from ..models.strength import Strength  # noqa: PLC0415
+        from ..models.task_request_emg_type_0 import TaskRequestEmgType0  # noqa: PLC0415
 
         d = dict(src_dict)
         pedal = Pedal.from_dict(d.pop("pedal"))
@@ -295,6 +345,40 @@ class TaskRequest:
             criterion = UNSET
         else:
             criterion = CriterionName(_criterion)
+
+        def _parse_emg(data: object) -> None | TaskRequestEmgType0 | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                emg_type_0 = TaskRequestEmgType0.from_dict(data)
+
+                return emg_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | TaskRequestEmgType0 | Unset, data)
+
+        emg = _parse_emg(d.pop("emg", UNSET))
+
+        def _parse_emg_use(data: object) -> EmgUse | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                emg_use_type_1 = EmgUse(data)
+
+                return emg_use_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(EmgUse | None | Unset, data)
+
+        emg_use = _parse_emg_use(d.pop("emg_use", UNSET))
 
         def _parse_foot_centre_calcn_m(data: object) -> list[float] | None | Unset:
             if data is None:
@@ -392,6 +476,15 @@ class TaskRequest:
 
         seatback_deg = _parse_seatback_deg(d.pop("seatback_deg", UNSET))
 
+        def _parse_session_id(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        session_id = _parse_session_id(d.pop("session_id", UNSET))
+
         def _parse_strength(data: object) -> None | Strength | Unset:
             if data is None:
                 return data
@@ -467,12 +560,23 @@ class TaskRequest:
 
         supports = _parse_supports(d.pop("supports", UNSET))
 
+        def _parse_trial(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        trial = _parse_trial(d.pop("trial", UNSET))
+
         task_request = cls(
             pedal=pedal,
             posture=posture,
             task=task,
             bounds=bounds,
             criterion=criterion,
+            emg=emg,
+            emg_use=emg_use,
             foot_centre_calcn_m=foot_centre_calcn_m,
             gravity=gravity,
             power=power,
@@ -481,10 +585,12 @@ class TaskRequest:
             seat_friction=seat_friction,
             seat_point_fraction=seat_point_fraction,
             seatback_deg=seatback_deg,
+            session_id=session_id,
             strength=strength,
             subject=subject,
             subject_id=subject_id,
             supports=supports,
+            trial=trial,
         )
 
         return task_request

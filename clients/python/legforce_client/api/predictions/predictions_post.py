@@ -107,7 +107,9 @@ def sync_detailed(
      Muscle forces for one braking or bracing posture: predict_value's request, or
     `subject_id` with `"profile": "current"` (or a version number) in place of
     `subject` and `strength`; then the answer also has
-    `profile_used: {subject_id, profile_id, version}`.
+    `profile_used: {subject_id, profile_id, version}`. With `subject_id`, `session_id`
+    and `trial` (and `emg_use`), the stored session's EMG for that trial is used, and
+    `emg.session` says which.
 
     Args:
         body (LoadCaseRequest | TaskRequest): A prediction request: a task request (`task`, with
@@ -116,7 +118,9 @@ def sync_detailed(
             not state: `subject_id` goes with `profile` and without `subject` and
             `strength` (service only); `power` only with the polynomial criterion;
             `seat_friction` and `seat_point_fraction` only with the seat (`"seat": "thigh"`,
-            the tasks' default); `bounds`
+            the tasks' default); `emg_use` with `emg` and only with it (or, service only,
+            `session_id` with `trial` and `subject_id`, in place of `emg`), `"emg_use": "track"`
+            only with the minmax criterion; `bounds`
             only for legs solved, upper not below lower; a model posture for every leg
             solved; a posture within the model's coordinate ranges after mapping; load
             points, forces and moments within their magnitudes. A load that no pulling
@@ -153,7 +157,9 @@ def sync(
      Muscle forces for one braking or bracing posture: predict_value's request, or
     `subject_id` with `"profile": "current"` (or a version number) in place of
     `subject` and `strength`; then the answer also has
-    `profile_used: {subject_id, profile_id, version}`.
+    `profile_used: {subject_id, profile_id, version}`. With `subject_id`, `session_id`
+    and `trial` (and `emg_use`), the stored session's EMG for that trial is used, and
+    `emg.session` says which.
 
     Args:
         body (LoadCaseRequest | TaskRequest): A prediction request: a task request (`task`, with
@@ -162,7 +168,9 @@ def sync(
             not state: `subject_id` goes with `profile` and without `subject` and
             `strength` (service only); `power` only with the polynomial criterion;
             `seat_friction` and `seat_point_fraction` only with the seat (`"seat": "thigh"`,
-            the tasks' default); `bounds`
+            the tasks' default); `emg_use` with `emg` and only with it (or, service only,
+            `session_id` with `trial` and `subject_id`, in place of `emg`), `"emg_use": "track"`
+            only with the minmax criterion; `bounds`
             only for legs solved, upper not below lower; a model posture for every leg
             solved; a posture within the model's coordinate ranges after mapping; load
             points, forces and moments within their magnitudes. A load that no pulling
@@ -194,7 +202,9 @@ async def asyncio_detailed(
      Muscle forces for one braking or bracing posture: predict_value's request, or
     `subject_id` with `"profile": "current"` (or a version number) in place of
     `subject` and `strength`; then the answer also has
-    `profile_used: {subject_id, profile_id, version}`.
+    `profile_used: {subject_id, profile_id, version}`. With `subject_id`, `session_id`
+    and `trial` (and `emg_use`), the stored session's EMG for that trial is used, and
+    `emg.session` says which.
 
     Args:
         body (LoadCaseRequest | TaskRequest): A prediction request: a task request (`task`, with
@@ -203,7 +213,9 @@ async def asyncio_detailed(
             not state: `subject_id` goes with `profile` and without `subject` and
             `strength` (service only); `power` only with the polynomial criterion;
             `seat_friction` and `seat_point_fraction` only with the seat (`"seat": "thigh"`,
-            the tasks' default); `bounds`
+            the tasks' default); `emg_use` with `emg` and only with it (or, service only,
+            `session_id` with `trial` and `subject_id`, in place of `emg`), `"emg_use": "track"`
+            only with the minmax criterion; `bounds`
             only for legs solved, upper not below lower; a model posture for every leg
             solved; a posture within the model's coordinate ranges after mapping; load
             points, forces and moments within their magnitudes. A load that no pulling
@@ -238,7 +250,9 @@ async def asyncio(
      Muscle forces for one braking or bracing posture: predict_value's request, or
     `subject_id` with `"profile": "current"` (or a version number) in place of
     `subject` and `strength`; then the answer also has
-    `profile_used: {subject_id, profile_id, version}`.
+    `profile_used: {subject_id, profile_id, version}`. With `subject_id`, `session_id`
+    and `trial` (and `emg_use`), the stored session's EMG for that trial is used, and
+    `emg.session` says which.
 
     Args:
         body (LoadCaseRequest | TaskRequest): A prediction request: a task request (`task`, with
@@ -247,7 +261,9 @@ async def asyncio(
             not state: `subject_id` goes with `profile` and without `subject` and
             `strength` (service only); `power` only with the polynomial criterion;
             `seat_friction` and `seat_point_fraction` only with the seat (`"seat": "thigh"`,
-            the tasks' default); `bounds`
+            the tasks' default); `emg_use` with `emg` and only with it (or, service only,
+            `session_id` with `trial` and `subject_id`, in place of `emg`), `"emg_use": "track"`
+            only with the minmax criterion; `bounds`
             only for legs solved, upper not below lower; a model posture for every leg
             solved; a posture within the model's coordinate ranges after mapping; load
             points, forces and moments within their magnitudes. A load that no pulling
