@@ -23,6 +23,11 @@ pub const REPORT_GROUPS: [(&str, &[&str]); 5] = [
     ("antagonists", &["TibialisAnterior", "ExtensorDigitorumLongus", "ExtensorHallucisLongus", "Semitendinosus", "Semimembranosus", "BicepsFemorisCaputLongum", "BicepsFemorisCaputBreve"]),
 ];
 
+/// A muscle counts as active in the antagonist sentence from this force on, N.
+const ACTIVE_N: f64 = 0.5;
+/// Total muscle mass of both legs the study's FE model carries, kg (chapter 2, section 2.2 text).
+const STUDY_MUSCLE_MASS_KG: f64 = 17.75;
+
 fn read_json(path: &Path) -> Result<Value, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
@@ -154,8 +159,8 @@ pub fn write(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dyn 
     let per_leg = |r: &Value| group_sum(r, pf) + group_sum(r, ke);
     writeln!(md, "- One-foot braking per leg exceeds two-foot bracing (plantarflexors + knee extensors): {}.", (0..3).all(|k| per_leg(&minmax[k]) > per_leg(&minmax[k + 3]))).unwrap();
     let idle: Vec<String> = REPORT_GROUPS[4].1.iter().map(|n| format!("{n} {}", minmax.iter().map(|r| format!("{:.0}", force(r, "right", n))).collect::<Vec<_>>().join("/"))).collect();
-    let active: Vec<&str> = REPORT_GROUPS[4].1.iter().copied().filter(|n| minmax.iter().any(|r| force(r, "right", n) >= 0.5)).collect();
-    let zero = if active.is_empty() { "every one stays at zero".to_string() } else { format!("above 0.5 N somewhere: {} (section 2, joint demands); the rest stay at zero", active.join(", ")) };
+    let active: Vec<&str> = REPORT_GROUPS[4].1.iter().copied().filter(|n| minmax.iter().any(|r| force(r, "right", n) >= ACTIVE_N)).collect();
+    let zero = if active.is_empty() { "every one stays at zero".to_string() } else { format!("above {ACTIVE_N} N somewhere: {} (section 2, joint demands); the rest stay at zero", active.join(", ")) };
     writeln!(md, "- Antagonists (N, six conditions): {}. Of these, {zero}.", idle.join("; ")).unwrap();
     let hipflex: Vec<String> = ["Sartorius", "Gracilis", "Iliopsoas", "RectusFemoris"].iter().map(|n| format!("{n} {}", minmax.iter().map(|r| format!("{:.0}", force(r, "right", n))).collect::<Vec<_>>().join("/"))).collect();
     writeln!(md, "- Hip flexors (N): {}. Section 1b compares them without the seat.\n", hipflex.join("; ")).unwrap();
@@ -187,12 +192,12 @@ pub fn write(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dyn 
     };
     let (path, fibre, tendon) = (total(crate::tasks::MassBasis::Path), total(crate::tasks::MassBasis::Fibre), total(crate::tasks::MassBasis::PathMinusTendon));
     writeln!(md, "## 4. Muscle mass\n").unwrap();
-    writeln!(md, "Both legs at the standing posture (all coordinates 0), {} kg/m^3 x PCSA x cos(pennation) x length (Table A1 PCSA and pennation), for the three lengths `legforce export-fe --mass-basis` offers, against the study's 17.75 kg (chapter 2: \"multiplying the cross-sectional area and density of the muscle by its length\", without saying which length):\n", crate::tasks::MUSCLE_DENSITY_KG_M3).unwrap();
+    writeln!(md, "Both legs at the standing posture (all coordinates 0), {} kg/m^3 x PCSA x cos(pennation) x length (Table A1 PCSA and pennation), for the three lengths `legforce export-fe --mass-basis` offers, against the study's {STUDY_MUSCLE_MASS_KG} kg (chapter 2: \"multiplying the cross-sectional area and density of the muscle by its length\", without saying which length):\n", crate::tasks::MUSCLE_DENSITY_KG_M3).unwrap();
     writeln!(md, "| basis | length | total, both legs |\n|---|---|---|").unwrap();
     writeln!(md, "| `path` (default) | muscle-tendon path length at the posture, origin to insertion, tendon included | {path:.2} kg |").unwrap();
     writeln!(md, "| `fibre` | gait2392's optimal fibre length | {fibre:.2} kg |").unwrap();
     writeln!(md, "| `path-minus-tendon` | path length less gait2392's tendon slack length | {tendon:.2} kg |").unwrap();
-    writeln!(md, "\nNone is chosen to match 17.75 kg; the default stays the path length. Multi-element muscles weight their elements' lengths by strength share; for a subject the OpenSim lengths scale with the muscle's path at the default pose (as OpenSim's scale tool keeps them in proportion).\n").unwrap();
+    writeln!(md, "\nNone is chosen to match {STUDY_MUSCLE_MASS_KG} kg; the default stays the path length. Multi-element muscles weight their elements' lengths by strength share; for a subject the OpenSim lengths scale with the muscle's path at the default pose (as OpenSim's scale tool keeps them in proportion).\n").unwrap();
     Ok(md)
 }
 
@@ -237,7 +242,7 @@ fn seat_section(model: &Model, average: &Value, factors: &Value, t44: &Value, co
         no_seat.push(predict_value(model, &without_seat(condition_request(average, &cond(name)?, factors, "minmax"))).map_err(|e| format!("{name}: {e}"))?);
     }
     writeln!(md, "## 1b. The seat under the thigh\n").unwrap();
-    writeln!(md, "The subjects sat on a horizontal seat (section 3.2.3; a force platform under it measured the reaction at the buttock and back). The default `\"seat\": \"thigh\"` models it as a push-only vertical force under each thigh (at mid-thigh, half-way from the hip centre to the knee centre, `seat_point_fraction` 0.5; frictionless, `seat_friction` 0), solved with the muscles in the same min/max problem. `\"seat\": \"none\"` is the literal variant: only the muscles hold the thigh up. The tables above use the default. Per condition (`minmax`, right leg): the largest activation with and without the seat and the study's (its Table 4-4 forces over the same strengths), the seat's normal force, the muscle moments the demand asks for (N m, OpenSim signs), and the muscles at the min/max level:\n").unwrap();
+    writeln!(md, "The subjects sat on a horizontal seat (section 3.2.3; a force platform under it measured the reaction at the buttock and back). The default `\"seat\": \"thigh\"` models it as a push-only vertical force under each thigh (at mid-thigh, half-way from the hip centre to the knee centre, `seat_point_fraction` {}; frictionless, `seat_friction` 0), solved with the muscles in the same min/max problem. `\"seat\": \"none\"` is the literal variant: only the muscles hold the thigh up. The tables above use the default. Per condition (`minmax`, right leg): the largest activation with and without the seat and the study's (its Table 4-4 forces over the same strengths), the seat's normal force, the muscle moments the demand asks for (N m, OpenSim signs), and the muscles at the min/max level:\n", crate::tasks::request::DEFAULT_SEAT_POINT_FRACTION).unwrap();
     writeln!(md, "| condition | largest activation: seat / none / study | seat normal (N) | muscle moments hip_flexion, knee, ankle, subtalar: seat | the same, no seat | at the level, seat | at the level, no seat |\n|---|---|---|---|---|---|---|").unwrap();
     let moments = |r: &Value| {
         let jm = &r["joint_moments_Nm"]["right"];
