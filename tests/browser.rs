@@ -79,6 +79,18 @@ fn results_page_and_docs_in_headless_chromium() {
     let geo_req = json!({"side": "right", "posture_deg": posture, "segment_lengths_m": p["subject"]["segment_lengths_m"]});
     let geo = http(server.addr, "POST", "/v1/leg-geometry", Some(READ), Some(&geo_req.to_string()));
     assert_eq!(geo.status, 200, "{}", geo.text);
+    // A stored subject with a session and two profile versions, for the page's second view.
+    let created = http(server.addr, "POST", "/v1/subjects", Some(WRITE), Some(&subject_body().to_string()));
+    assert_eq!(created.status, 201, "{}", created.text);
+    let sid = created.body["id"].as_i64().unwrap();
+    let mut profiles = Vec::new();
+    for date in ["2026-01-31", "2026-02-14"] {
+        let r = http(server.addr, "POST", &format!("/v1/subjects/{sid}/sessions"), Some(WRITE), Some(&session_body(date).to_string()));
+        assert_eq!(r.status, 201, "{}", r.text);
+        let t = http(server.addr, "POST", &format!("/v1/subjects/{sid}/strength-tuning"), Some(WRITE), None);
+        assert_eq!(t.status, 201, "{}", t.text);
+        profiles.push(t.body);
+    }
     let shots = shots_dir();
     let (_driver, port) = start_driver();
     let profile = temp_dir("chromium-profile");
@@ -173,6 +185,56 @@ fn results_page_and_docs_in_headless_chromium() {
         c.execute("document.getElementById('results').scrollIntoView()", vec![]).await.unwrap();
         let png = c.screenshot().await.unwrap();
         std::fs::write(shots.join("results.png"), &png).unwrap();
+
+        // The second view: the stored subject's profile history and the report's figures.
+        c.find(Locator::Id("load-subjects")).await.unwrap().click().await.unwrap();
+        let t = Instant::now();
+        let points = loop {
+            let v = c.execute("return [...document.querySelectorAll('svg.profile-chart circle.profile-point')].map(e => [e.dataset.group, Number(e.dataset.version), Number(e.dataset.value)])", vec![]).await.unwrap();
+            if v.as_array().is_some_and(|a| !a.is_empty()) {
+                break v;
+            }
+            assert!(t.elapsed() < Duration::from_secs(20), "no profile chart: {}", c.find(Locator::Id("subjects-status")).await.unwrap().text().await.unwrap());
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        };
+        let points = points.as_array().unwrap();
+        assert_eq!(points.len(), 4 * profiles.len(), "a point per group and version: {points:?}");
+        for pt in points {
+            let (g, version, value) = (pt[0].as_str().unwrap(), pt[1].as_i64().unwrap(), pt[2].as_f64().unwrap());
+            let api = profiles.iter().find(|p| p["version"] == version).unwrap_or_else(|| panic!("version {version} drawn but not stored"));
+            assert!(close(value, api["group_factors"][g].as_f64().unwrap()), "{g} v{version}: drawn {value}, API {}", api["group_factors"][g]);
+        }
+        let rows = c.execute("return document.querySelectorAll('#profile-table tr').length", vec![]).await.unwrap();
+        assert_eq!(rows.as_u64(), Some(1 + profiles.len() as u64), "a header and a row per version");
+        let figures = c.execute("return [...document.querySelectorAll('#figures img.figure')].map(i => [i.getAttribute('src'), i.complete && i.naturalWidth > 0])", vec![]).await.unwrap();
+        let figures = figures.as_array().unwrap();
+        assert_eq!(figures.len(), 4, "{figures:?}");
+        for f in figures {
+            assert_eq!(f[1], json!(true), "figure {} did not load", f[0]);
+        }
+        // The stored subject in the request, predicted by its current profile (version 2).
+        c.find(Locator::Id("use-subject")).await.unwrap().click().await.unwrap();
+        let body: Value = serde_json::from_str(c.find(Locator::Id("body")).await.unwrap().prop("value").await.unwrap().unwrap().as_str()).unwrap();
+        assert_eq!((body["subject_id"].as_i64(), body["profile"].as_str()), (Some(sid), Some("current")));
+        assert!(body.get("subject").is_none() && body.get("strength").is_none(), "{body}");
+        c.execute("document.body.removeAttribute('data-state')", vec![]).await.unwrap();
+        c.find(Locator::Id("predict")).await.unwrap().click().await.unwrap();
+        let t = Instant::now();
+        loop {
+            let state = c.execute("return document.body.getAttribute('data-state')", vec![]).await.unwrap();
+            if state == json!("done") {
+                break;
+            }
+            assert!(state != json!("error") && t.elapsed() < Duration::from_secs(20), "prediction by profile: {}", c.find(Locator::Id("status")).await.unwrap().text().await.unwrap());
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        }
+        let by_profile = http(server.addr, "POST", "/v1/predictions", Some(READ), Some(&body.to_string()));
+        assert_eq!(by_profile.status, 200, "{}", by_profile.text);
+        let shown = c.find(Locator::Id("max-activation")).await.unwrap().attr("data-value").await.unwrap().unwrap();
+        assert!(close(shown.parse().unwrap(), by_profile.body["max_activation"].as_f64().unwrap()), "{shown}");
+        c.execute("document.getElementById('subjects').scrollIntoView()", vec![]).await.unwrap();
+        let png = c.screenshot().await.unwrap();
+        std::fs::write(shots.join("profiles.png"), &png).unwrap();
 
         // /docs renders the reference from the served document (offline: the CSP allows this server only).
         c.goto(&format!("{base}/docs")).await.unwrap();

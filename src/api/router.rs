@@ -54,6 +54,7 @@ pub fn app(state: AppState) -> Router {
         // The results page and the API reference (open, offline: src/api/web).
         .route("/", get(web::index))
         .route("/web/{file}", get(web::web_file))
+        .route("/web/validation/{file}", get(web::validation_figure))
         .route("/docs", get(web::docs_index))
         .route("/docs/", get(web::docs_index))
         .route("/docs/{*file}", get(web::docs_file))

@@ -204,6 +204,22 @@ pub async fn web_file(Path(file): Path<String>) -> Response {
     }
 }
 
+/// The validation report's figures as `legforce validate` committed them (docs/validation).
+const FIGURES: [(&str, &str); 4] = [
+    ("figure_4_5.svg", include_str!("../../../docs/validation/figure_4_5.svg")),
+    ("factors_vs_table_4_2.svg", include_str!("../../../docs/validation/factors_vs_table_4_2.svg")),
+    ("knee_capacity.svg", include_str!("../../../docs/validation/knee_capacity.svg")),
+    ("belt_sensitivity.svg", include_str!("../../../docs/validation/belt_sensitivity.svg")),
+];
+
+/// `GET /web/validation/{file}`: a figure of the validation report, for the page's second view.
+pub async fn validation_figure(Path(file): Path<String>) -> Response {
+    match FIGURES.iter().find(|(name, _)| *name == file) {
+        Some((_, svg)) => page("image/svg+xml", *svg),
+        None => ApiError::NotFound(format!("no figure /web/validation/{file} (the report's figures: {})", FIGURES.map(|f| f.0).join(", "))).into_response(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -241,6 +241,111 @@ async function predict() {
   }
 }
 
+const PROFILE_GROUPS = ['knee_flexors', 'knee_extensors', 'hip_abductors', 'hip_adductors'];
+const FIGURES = ['figure_4_5.svg', 'factors_vs_table_4_2.svg', 'knee_capacity.svg', 'belt_sensitivity.svg'];
+
+async function loadSubjects() {
+  const status = $('subjects-status');
+  status.className = '';
+  status.textContent = 'loading...';
+  try {
+    const select = $('subject');
+    select.replaceChildren();
+    let cursor = null;
+    do {
+      const page = await api('GET', '/v1/subjects?limit=100' + (cursor ? '&cursor=' + encodeURIComponent(cursor) : ''));
+      for (const s of page.subjects) {
+        select.appendChild(html('option', { value: s.id }, '#' + s.id + (s.name ? ' ' + s.name : '')));
+      }
+      cursor = page.next_cursor;
+    } while (cursor);
+    status.textContent = select.options.length + ' subjects';
+    $('use-subject').disabled = select.options.length === 0;
+    if (select.options.length) await showProfiles();
+  } catch (e) {
+    status.className = 'error';
+    status.textContent = e.message;
+  }
+}
+
+/// A line per strength group over the profile versions.
+function profileChart(profiles) {
+  const W = 420, H = 220, L = 50, B = 30, T = 10, R = 10;
+  const svg = el('svg', { class: 'profile-chart', width: W, height: H, viewBox: '0 0 ' + W + ' ' + H });
+  const values = profiles.flatMap((p) => PROFILE_GROUPS.map((g) => p.group_factors[g]));
+  const top = Math.max(1, ...values) * 1.1;
+  const n = profiles.length;
+  const x = (i) => L + (n > 1 ? (i * (W - L - R)) / (n - 1) : (W - L - R) / 2);
+  const y = (v) => H - B - (v / top) * (H - B - T);
+  svg.appendChild(el('line', { x1: L, y1: H - B, x2: W - R, y2: H - B, stroke: '#888' }));
+  svg.appendChild(el('line', { x1: L, y1: T, x2: L, y2: H - B, stroke: '#888' }));
+  for (const v of [0, top / 2, top]) svg.appendChild(el('text', { x: 4, y: y(v) + 4 }, fmt(v, 2)));
+  profiles.forEach((p, i) => svg.appendChild(el('text', { x: x(i) - 6, y: H - 10 }, 'v' + p.version)));
+  for (const g of PROFILE_GROUPS) {
+    const pts = profiles.map((p, i) => x(i) + ',' + y(p.group_factors[g])).join(' ');
+    svg.appendChild(el('polyline', { class: 'profile-line', 'data-group': g, points: pts, fill: 'none', stroke: GROUPS[g][0], 'stroke-width': 2 }));
+    profiles.forEach((p, i) => svg.appendChild(el('circle', { class: 'profile-point', 'data-group': g, 'data-version': p.version, 'data-value': p.group_factors[g], cx: x(i), cy: y(p.group_factors[g]), r: 3, fill: GROUPS[g][0] })));
+  }
+  return svg;
+}
+
+async function showProfiles() {
+  const id = $('subject').value;
+  const out = $('profiles');
+  out.replaceChildren();
+  if (!id) return;
+  const profiles = [];
+  let cursor = null;
+  do {
+    const page = await api('GET', '/v1/subjects/' + id + '/strength-profiles?limit=100' + (cursor ? '&cursor=' + encodeURIComponent(cursor) : ''));
+    profiles.push(...page.profiles);
+    cursor = page.next_cursor;
+  } while (cursor);
+  if (!profiles.length) {
+    out.appendChild(html('p', { id: 'no-profiles' }, 'subject #' + id + ' has no strength profile yet (POST /v1/subjects/' + id + '/strength-tuning)'));
+    return;
+  }
+  const rows = profiles.map((p) => ['v' + p.version, p.created_at, ...PROFILE_GROUPS.map((g) => p.group_factors[g]), p.session_ids.join(', ')]);
+  const t = table('strength profiles of subject #' + id + ' (group factors, dimensionless)', ['version', 'created', ...PROFILE_GROUPS, 'sessions'], rows);
+  t.id = 'profile-table';
+  out.appendChild(t);
+  const legendRow = html('p', { class: 'legend' }, '');
+  for (const g of PROFILE_GROUPS) {
+    const sp = html('span', {}, '');
+    const swatch = html('i');
+    swatch.style.background = GROUPS[g][0];
+    sp.appendChild(swatch);
+    sp.appendChild(document.createTextNode(g));
+    legendRow.appendChild(sp);
+  }
+  out.appendChild(legendRow);
+  out.appendChild(profileChart(profiles));
+}
+
+function useSubject() {
+  let body;
+  try {
+    body = JSON.parse($('body').value);
+  } catch (e) {
+    body = JSON.parse(JSON.stringify(EXAMPLE));
+  }
+  delete body.subject;
+  delete body.strength;
+  body.subject_id = Number($('subject').value);
+  body.profile = 'current';
+  $('body').value = JSON.stringify(body, null, 2);
+}
+
+function showFigures() {
+  const out = $('figures');
+  out.replaceChildren(...FIGURES.map((f) => {
+    const fig = html('figure', {}, '');
+    fig.appendChild(html('img', { class: 'figure', src: '/web/validation/' + f, alt: f, width: 560 }));
+    fig.appendChild(html('figcaption', {}, f));
+    return fig;
+  }));
+}
+
 function init() {
   $('body').value = JSON.stringify(EXAMPLE, null, 2);
   $('save-token').addEventListener('click', () => {
@@ -250,6 +355,10 @@ function init() {
     showTokenState();
   });
   $('predict').addEventListener('click', predict);
+  $('load-subjects').addEventListener('click', loadSubjects);
+  $('subject').addEventListener('change', () => showProfiles().catch((e) => { $('subjects-status').className = 'error'; $('subjects-status').textContent = e.message; }));
+  $('use-subject').addEventListener('click', useSubject);
+  showFigures();
   showTokenState();
 }
 
