@@ -4315,7 +4315,9 @@ components:
             Problems without a solution are errors.
     SolverStage:
       type: object
-      description: One interior-point solve of the recruitment.
+      description: |-
+        One stage of the recruitment: a Clarabel interior-point solve, or the certified
+        dual path of the min-norm stage (`min-norm-dual`).
       required:
       - side
       - name
@@ -4326,15 +4328,18 @@ components:
         iterations:
           type: integer
           format: int32
+          description: Interior-point iterations; for min-norm-dual the Newton steps.
           minimum: 0
         name:
           type: string
-          description: e.g. minmax-lp, min-norm-soc, lex-level-2, elastic-feasibility.
+          description: e.g. minmax-lp, min-norm-dual, min-norm-soc, lex-level-2, elastic-feasibility.
         side:
           $ref: '#/components/schemas/Side'
         status:
           type: string
-          description: Clarabel's status, e.g. Solved.
+          description: |-
+            Clarabel's status (e.g. Solved); for min-norm-dual `Certified` (the answer passed
+            the KKT checks and ends the solve) or `NotCertified: <why>` (min-norm-soc follows).
         time_us:
           type: integer
           format: int64

@@ -48,9 +48,9 @@ impl RecruitStatus {
 /// One interior-point solve.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StageInfo {
-    /// Stage name, e.g. `minmax-lp`, `min-norm-soc`, `lex-level-2`, `lex-verify`.
+    /// Stage name, e.g. `minmax-lp`, `min-norm-dual`, `min-norm-soc`, `lex-level-2`, `lex-verify`.
     pub name: String,
-    /// Clarabel's status, e.g. `Solved`.
+    /// Clarabel's status, e.g. `Solved`; for `min-norm-dual` `Certified` or `NotCertified: <why>`.
     pub status: String,
     /// Interior-point iterations (count).
     pub iterations: u32,

@@ -166,14 +166,17 @@ pub struct MuscleForce {
     pub mass_kg: f64,
 }
 
-/// One interior-point solve of the recruitment.
+/// One stage of the recruitment: a Clarabel interior-point solve, or the certified
+/// dual path of the min-norm stage (`min-norm-dual`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
 pub struct SolverStage {
     pub side: Side,
-    /// e.g. minmax-lp, min-norm-soc, lex-level-2, elastic-feasibility.
+    /// e.g. minmax-lp, min-norm-dual, min-norm-soc, lex-level-2, elastic-feasibility.
     pub name: String,
-    /// Clarabel's status, e.g. Solved.
+    /// Clarabel's status (e.g. Solved); for min-norm-dual `Certified` (the answer passed
+    /// the KKT checks and ends the solve) or `NotCertified: <why>` (min-norm-soc follows).
     pub status: String,
+    /// Interior-point iterations; for min-norm-dual the Newton steps.
     pub iterations: u32,
     /// Setup plus solve time, microseconds.
     pub time_us: u64,

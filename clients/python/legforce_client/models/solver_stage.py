@@ -13,14 +13,16 @@ T = TypeVar("T", bound="SolverStage")
 
 @_attrs_define
 class SolverStage:
-    """One interior-point solve of the recruitment.
+    """One stage of the recruitment: a Clarabel interior-point solve, or the certified
+    dual path of the min-norm stage (`min-norm-dual`).
 
-    Attributes:
-        iterations (int):
-        name (str): e.g. minmax-lp, min-norm-soc, lex-level-2, elastic-feasibility.
-        side (Side): A leg.
-        status (str): Clarabel's status, e.g. Solved.
-        time_us (int): Setup plus solve time, microseconds.
+        Attributes:
+            iterations (int): Interior-point iterations; for min-norm-dual the Newton steps.
+            name (str): e.g. minmax-lp, min-norm-dual, min-norm-soc, lex-level-2, elastic-feasibility.
+            side (Side): A leg.
+            status (str): Clarabel's status (e.g. Solved); for min-norm-dual `Certified` (the answer passed
+                the KKT checks and ends the solve) or `NotCertified: <why>` (min-norm-soc follows).
+            time_us (int): Setup plus solve time, microseconds.
     """
 
     iterations: int
