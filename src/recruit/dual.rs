@@ -35,12 +35,12 @@ pub(crate) struct Certified {
     pub newton_steps: u32,
 }
 
-/// `D(lambda)` and the activations `clip(A' lambda)` it is attained at.
-fn dual_value(a: &DMatrix<f64>, b: &DVector<f64>, lo: &[f64], hi: &[f64], lambda: &DVector<f64>) -> (f64, DVector<f64>) {
+/// `D(lambda)`, `y = A' lambda` and the activations `clip(y)` it is attained at.
+fn dual_value(a: &DMatrix<f64>, b: &DVector<f64>, lo: &[f64], hi: &[f64], lambda: &DVector<f64>) -> (f64, DVector<f64>, DVector<f64>) {
     let y = a.tr_mul(lambda);
     let x = DVector::from_fn(y.len(), |i, _| y[i].clamp(lo[i], hi[i]));
     let psi: f64 = (0..y.len()).map(|i| x[i] * y[i] - 0.5 * x[i] * x[i]).sum();
-    (b.dot(lambda) - psi, x)
+    (b.dot(lambda) - psi, y, x)
 }
 
 /// Semismooth Newton on the dual of `min 1/2 ||x||^2, A x = b, lo <= x <= hi`. Each active
@@ -74,9 +74,9 @@ fn newton_active_set<T>(a: &DMatrix<f64>, b: &DVector<f64>, lo: &[f64], hi: &[f6
     let mut lambda = (&aat + DMatrix::identity(m, m) * (1e-13 * typical)).cholesky().map(|c| c.solve(b)).unwrap_or_else(|| DVector::zeros(m));
     let mut previous: Option<Vec<Held>> = None;
     for step in 0..MAX_NEWTON {
-        let (d0, x) = dual_value(a, b, lo, hi, &lambda);
+        let (d0, y, x) = dual_value(a, b, lo, hi, &lambda);
         let grad = b - a * &x;
-        let held = held_of(&a.tr_mul(&lambda));
+        let held = held_of(&y);
         if previous.as_ref() == Some(&held) || grad.amax() <= 1e-12 * scale {
             if let Some(t) = certify(&held) {
                 return Ok((t, step));
@@ -111,7 +111,7 @@ fn newton_active_set<T>(a: &DMatrix<f64>, b: &DVector<f64>, lo: &[f64], hi: &[f6
         }
         if !accepted {
             // At the optimum to rounding: the current active set is the iteration's last word.
-            let held = held_of(&a.tr_mul(&lambda));
+            let held = held_of(&y);
             return certify(&held).map(|t| (t, step)).ok_or_else(|| "the dual Newton stalled on an active set that fails the KKT check".into());
         }
     }
