@@ -7,10 +7,12 @@
 //! restart the same process answers 200 again by itself. Needs PostgreSQL's binaries:
 //! with CI=true the test fails without them, elsewhere it says it is skipped.
 
-use std::io::{BufRead, BufReader, Read, Write};
+mod cli_common;
+
+use std::io::{Read, Write};
 use std::net::{SocketAddr, TcpStream};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Command;
 use std::time::{Duration, Instant};
 
 fn pg_bin() -> Option<PathBuf> {
@@ -69,16 +71,10 @@ fn stopping_postgresql_gives_503s_and_restarting_it_restores_service() {
     };
     start();
     let url = format!("postgres://postgres@127.0.0.1:{port}/postgres");
-    let legforce = env!("CARGO_BIN_EXE_legforce");
-    let out = Command::new(legforce).args(["token", "create", "--scope", "read", "--db", &url]).output().unwrap();
+    let out = cli_common::command().args(["token", "create", "--scope", "read", "--db", &url]).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let token = String::from_utf8(out.stdout).unwrap().trim().to_string();
-    let mut serve = Command::new(legforce).args(["serve", "--addr", "127.0.0.1:0", "--db", &url]).stdout(Stdio::piped()).stderr(Stdio::null()).spawn().unwrap();
-    let mut line = String::new();
-    let mut so = BufReader::new(serve.stdout.take().unwrap());
-    so.read_line(&mut line).unwrap();
-    std::thread::spawn(move || std::io::copy(&mut so, &mut std::io::sink()));
-    let addr: SocketAddr = line.trim().strip_prefix("listening on ").unwrap().parse().unwrap();
+    let (mut serve, addr) = cli_common::serve(&url);
     for _ in 0..20 {
         assert_eq!(get(addr, "/v1/subjects", &token).map(|r| r.0), Some(200), "before the outage");
     }

@@ -5,33 +5,20 @@
 //! a write only resent because its answer died with the replica may be stored twice,
 //! never more often than writes were resent. Needs LEGFORCE_TEST_PG (`.ci/run` starts a server and sets it).
 
+mod cli_common;
 mod store_common;
 
+use cli_common::serve;
+
 use serde_json::Value;
-use std::io::{BufRead, BufReader, Read, Write};
+use std::io::{Read, Write};
 use std::net::{SocketAddr, TcpStream};
-use std::process::{Child, Command, Stdio};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 const WRITES: usize = 2000;
 const CLIENTS: usize = 4;
-
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_legforce"))
-}
-
-fn serve(db: &str) -> (Child, SocketAddr) {
-    let mut child = bin().args(["serve", "--addr", "127.0.0.1:0", "--db", db]).stdout(Stdio::piped()).stderr(Stdio::null()).spawn().unwrap();
-    let mut line = String::new();
-    let mut out = BufReader::new(child.stdout.take().unwrap());
-    out.read_line(&mut line).unwrap();
-    // Keep reading what it prints, so that it never writes to a closed pipe.
-    std::thread::spawn(move || std::io::copy(&mut out, &mut std::io::sink()));
-    let addr = line.trim().strip_prefix("listening on ").unwrap_or_else(|| panic!("serve printed {line:?}")).parse().unwrap();
-    (child, addr)
-}
 
 /// One request on its own connection; `None` when the replica does not answer.
 fn request(addr: SocketAddr, method: &str, path: &str, token: &str, body: &str) -> Option<(u16, Value)> {
@@ -51,7 +38,7 @@ fn request(addr: SocketAddr, method: &str, path: &str, token: &str, body: &str) 
 fn two_replicas_lose_no_acknowledged_write_when_one_is_killed() {
     let Some(db) = store_common::postgres() else { return };
     let url = db.spec();
-    let out = bin().args(["token", "create", "--scope", "write", "--db", &url]).output().unwrap();
+    let out = cli_common::command().args(["token", "create", "--scope", "write", "--db", &url]).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let token = String::from_utf8(out.stdout).unwrap().trim().to_string();
     let (mut a, addr_a) = serve(&url);

@@ -27,3 +27,17 @@ pub fn outcome_code(out: &Output) -> (i32, String, String) {
     let (code, stdout, stderr) = outcome(out);
     (code.unwrap_or(-1), stdout, stderr)
 }
+
+/// `legforce serve --addr 127.0.0.1:0 --db DB` in the background, once it has bound: the
+/// process and its address. What it prints later is drained, so that it never writes to a
+/// closed pipe; its log is discarded.
+pub fn serve(db: &str) -> (std::process::Child, std::net::SocketAddr) {
+    use std::io::BufRead;
+    let mut child = command().args(["serve", "--addr", "127.0.0.1:0", "--db", db]).stdout(Stdio::piped()).stderr(Stdio::null()).spawn().unwrap();
+    let mut out = std::io::BufReader::new(child.stdout.take().unwrap());
+    let mut line = String::new();
+    out.read_line(&mut line).unwrap();
+    std::thread::spawn(move || std::io::copy(&mut out, &mut std::io::sink()));
+    let addr = line.trim().strip_prefix("listening on ").unwrap_or_else(|| panic!("serve printed {line:?}")).parse().unwrap();
+    (child, addr)
+}
