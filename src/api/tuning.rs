@@ -272,7 +272,16 @@ fn run_one(store: &dyn Store, tuner: &Tuner, run_id: i64, subject_id: i64) -> Re
     };
     let e = match tune_loaded(store, tuner, &subject, session.as_ref(), Some(run_id), true) {
         Ok(Some(p)) => return Ok(outcome("succeeded", Some(p.id), None)),
-        Ok(None) => return Ok(outcome("skipped", None, None)),
+        // Up to date. If this run made the current profile, a worker stored it and
+        // died (or lost its lease) before recording the outcome: the subject was tuned
+        // by this run, once, and that is its outcome.
+        Ok(None) => {
+            let by_this_run = store.current_profile(subject_id)?.filter(|p| p.tuning_run_id == Some(run_id));
+            return Ok(match by_this_run {
+                Some(p) => outcome("succeeded", Some(p.id), None),
+                None => outcome("skipped", None, None),
+            });
+        }
         Err(TuneError::Store(StoreError::NotFound { .. })) => return Ok(deleted()),
         // Not the data's fault: no hold; the run stops and ends interrupted.
         Err(TuneError::Store(e)) => return Err(e),
@@ -422,6 +431,28 @@ mod tests {
         assert_eq!(r.status, "interrupted");
         assert_eq!(r.subjects.iter().filter(|s| s.status == "succeeded").count(), 2);
         assert_eq!(store.stale_subjects().unwrap().len(), 2);
+    }
+
+    #[test]
+    fn a_subject_whose_worker_died_after_storing_its_profile_is_recorded_as_tuned_by_the_run() {
+        let (store, ids, _dir) = setup(2);
+        let run = start_run(&store).unwrap();
+        // Worker A claims a subject, stores its profile and dies before recording the
+        // outcome (SIGKILL in tests/retune_workers.rs hits this window by chance).
+        let Claim::Subject(s) = store.claim_run_subject(run.id, "a", 0.05).unwrap() else { panic!("nothing to claim") };
+        let stored = tune_loaded(&store, &fake_tuner, &store.get_subject(s).unwrap(), store.newest_session(s).unwrap().as_ref(), Some(run.id), true)
+            .unwrap()
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(100));
+        // Worker B takes the expired lease over: the subject is the run's success, with
+        // A's profile, not "skipped", and no second profile.
+        let r = work_run(&store, &fake_tuner, run.id, &Worker::new(60.0), &mut |_, _, _| {}, &|| false).unwrap();
+        assert_eq!(r.status, "succeeded");
+        let took_over = r.subjects.iter().find(|x| x.subject_id == s).unwrap();
+        assert_eq!((took_over.status.as_str(), took_over.profile_id), ("succeeded", Some(stored.id)));
+        for id in ids {
+            assert_eq!(store.list_profiles(id, 0, 10).unwrap().len(), 1, "subject {id}");
+        }
     }
 
     #[test]
