@@ -30,8 +30,26 @@ fn validation_report_is_committed_and_sane() {
         assert!((-0.011..=1.0).contains(&measured), "{r}");
         assert!(predicted.is_finite() && (0.0..20.0).contains(&predicted), "{r}");
     }
+    // Section 3b: the own-EMG run honours every bound it applied (activation >= measured
+    // within 1e-6, less what it reports as relaxed), and its no-EMG control is section
+    // 3's min/max, trial by trial.
+    let emg = std::fs::read_to_string(out.join("emg_held_out.csv")).unwrap();
+    let emg_rows: Vec<Vec<&str>> = emg.lines().skip(1).map(|r| r.split(',').collect()).collect();
+    assert_eq!(emg_rows.len(), 144 * 12);
+    let mut bound = 0;
+    for (c, fig) in emg_rows.iter().zip(csv.lines().skip(1).map(|r| r.split(',').collect::<Vec<_>>())) {
+        assert_eq!((c[0], c[1], c[2]), (fig[0], fig[1], fig[3]), "same trial order as figure_4_5.csv");
+        assert_eq!(c[6], fig[5], "{c:?}: no EMG is section 3's min/max");
+        let (measured, relaxed, own): (f64, f64, f64) = (c[3].parse().unwrap(), c[5].parse().unwrap(), c[7].parse().unwrap());
+        if c[4] == "true" {
+            bound += 1;
+            // 1e-6, the bound's promise, plus 5e-7 for the CSV's six decimals.
+            assert!(own >= measured - relaxed - 1.5e-6, "{c:?}: a bound is not honoured");
+        }
+    }
+    assert!(bound > 0 && bound < 144 * 12, "some channels are bound and some held out: {bound}");
     let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
-    for needle in ["Table 4-4 side by side", "Foot line", "Pedal signs", "Muscle mass", "Figure 4-5", "Strength tuning", "Trials solved: 144 of 144", "Injury risk: the study's worked example", "1.4 kN at the hip and 54.4 N m"] {
+    for needle in ["Table 4-4 side by side", "Foot line", "Pedal signs", "Muscle mass", "Figure 4-5", "Strength tuning", "Trials solved: 144 of 144", "EMG-informed recruitment: held-out channels and controls", "Injury risk: the study's worked example", "1.4 kN at the hip and 54.4 N m"] {
         assert!(report.contains(needle), "REPORT.md lacks {needle}");
     }
     let tokens: Vec<&str> = report.split(|c: char| c.is_whitespace() || c == '|' || c == ';' || c == '/').collect();

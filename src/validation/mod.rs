@@ -1,5 +1,6 @@
 //! `legforce validate`: the study reproduced side by side (predictions and tuning reports).
 
+pub mod emg;
 pub mod injury;
 pub mod plot;
 pub mod predictions;

@@ -173,6 +173,7 @@ pub fn write(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dyn 
 
     // Part D: the 144 trials.
     md.push_str(&trials(model, subjects_dir, out, progress)?);
+    md.push_str(&super::emg::section(model, subjects_dir, out, progress)?);
 
     // Part C: muscle mass.
     let standing = json!({"posture": {"convention": "model", "right": zero_posture(), "left": zero_posture()}, "loads": [], "gravity": false});
