@@ -40,7 +40,12 @@ struct Trial {
     test: String,
     measured: [f64; 12],
     runs: Vec<Solved>,
+    /// Own EMG without the gluteal channels: where the hip's rise comes from.
+    without_gluteal: Solved,
 }
+
+/// The channels on the three-part gluteals: each part is bound at the channel's level.
+const GLUTEAL: [&str; 2] = ["GMED", "GMAX"];
 
 fn read(path: &Path) -> Result<Value, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -150,7 +155,10 @@ fn run_all(model: &Model, subjects_dir: &Path, progress: &mut dyn FnMut(&str)) -
             }
             let emg = [None, Some(emg_map(c, &mut clamped)), Some(emg_map(other_trial, &mut 0)), Some(emg_map(other_subject, &mut 0))];
             let runs = emg.into_iter().map(|e| solve(model, req.clone(), e)).collect::<Result<Vec<_>, _>>().map_err(|e| format!("{id} {test}: {e}"))?;
-            trials.push(Trial { subject: id.clone(), test, measured, runs });
+            let mut own = emg_map(c, &mut 0);
+            own.as_object_mut().expect("a map").retain(|ch, _| !GLUTEAL.contains(&ch.as_str()));
+            let without_gluteal = solve(model, req.clone(), Some(own)).map_err(|e| format!("{id} {test}: {e}"))?;
+            trials.push(Trial { subject: id.clone(), test, measured, runs, without_gluteal });
         }
     }
     Ok((trials, clamped, donor))
@@ -273,6 +281,7 @@ pub fn section(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dy
     }
     writeln!(md).unwrap();
     let median_ratio = |r: usize, get: fn(&Solved) -> f64| distribution(trials.iter().map(|t| get(&t.runs[r]) / get(&t.runs[0])))[2];
+    let median_ratio_without_gluteal = |get: fn(&Solved) -> f64| distribution(trials.iter().map(|t| get(&t.without_gluteal) / get(&t.runs[0])))[2];
     let pct = |x: f64| format!("{:+.0}%", (x - 1.0) * 100.0);
     let (knee, hip): (fn(&Solved) -> f64, fn(&Solved) -> f64) = (|s| s.knee_n, |s| s.hip_n);
     // Within this many percentage points the three EMG runs' median rises count as the same.
@@ -286,7 +295,15 @@ pub fn section(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dy
     } else {
         String::new()
     };
-    writeln!(md, "The own-EMG bounds change the median trial's knee reaction by {} and its hip reaction by {}; EMG of the other trial by {} and {}, of the other subject by {} and {}.{}\n", pct(median_ratio(OWN, knee)), pct(median_ratio(OWN, hip)), pct(median_ratio(2, knee)), pct(median_ratio(2, hip)), pct(median_ratio(3, knee)), pct(median_ratio(3, hip)), same_rise).unwrap();
+    let (hip_all, hip_rest) = (median_ratio(OWN, hip) - 1.0, median_ratio_without_gluteal(hip) - 1.0);
+    let gluteal = format!(
+        " Without the gluteal channels ({}; each of the three parts of gluteus medius and maximus is bound at its channel's level, docs/recruitment.md) the own EMG changes the median knee reaction by {} and the hip reaction by {}{}.",
+        GLUTEAL.join(", "),
+        pct(median_ratio_without_gluteal(knee)),
+        pct(1.0 + hip_rest),
+        if hip_all > 0.0 && hip_rest < 0.5 * hip_all { ": most of the hip's rise is the gluteal bounds'" } else { "" }
+    );
+    writeln!(md, "The own-EMG bounds change the median trial's knee reaction by {} and its hip reaction by {}; EMG of the other trial by {} and {}, of the other subject by {} and {}.{}{}\n", pct(median_ratio(OWN, knee)), pct(median_ratio(OWN, hip)), pct(median_ratio(2, knee)), pct(median_ratio(2, hip)), pct(median_ratio(3, knee)), pct(median_ratio(3, hip)), same_rise, gluteal).unwrap();
 
     let series = |v: &Vec<Vec<f64>>| RUNS.iter().enumerate().map(|(r, name)| (name.to_string(), v[r].clone())).collect::<Vec<_>>();
     let cats: Vec<String> = channels::CHANNELS.iter().enumerate().map(|(j, c)| format!("{c} (n={})", held_out_stats(&trials, &all, 0, j).2)).collect();
