@@ -295,7 +295,16 @@ paths:
         `profile_used: {subject_id, profile_id, version}`. With `subject_id`, `session_id`
         and `trial` (and `emg_use`), the stored session's EMG for that trial is used, and
         `emg.session` says which.
+        With `?fields=max_activation,muscles.force_N` (the names of a batch's `fields`,
+        comma-separated), only those parts: a PredictionFields.
       operationId: predictions_post
+      parameters:
+      - name: fields
+        in: query
+        description: comma-separated parts of the answer (as a batch's `fields`), e.g. max_activation,muscles.force_N; the answer is then a PredictionFields
+        required: false
+        schema:
+          type: string
       requestBody:
         content:
           application/json:
@@ -304,11 +313,11 @@ paths:
         required: true
       responses:
         '200':
-          description: The prediction
+          description: The prediction (a PredictionFields with `fields`)
           content:
             application/json:
               schema:
-                $ref: '#/components/schemas/Prediction'
+                $ref: '#/components/schemas/PredictionAnswer'
         '400':
           description: Malformed JSON (including numbers beyond f64 such as 1e309)
           content:
@@ -368,7 +377,9 @@ paths:
       description: |-
         Up to 1000 predictions in one call. Always 200 when the envelope is valid: each
         result carries the status and body the single endpoint would have answered, in
-        request order; a bad item fails only itself.
+        request order; a bad item fails only itself. With `fields`, each prediction holds
+        only the parts named. The answer is streamed: results are written in order as they
+        are solved, a few at a time (so a batch needs memory for a few items, not all).
       operationId: predictions_batch
       requestBody:
         content:
@@ -1725,6 +1736,8 @@ components:
       oneOf:
       - $ref: '#/components/schemas/Prediction'
       - $ref: '#/components/schemas/Problem'
+      - $ref: '#/components/schemas/PredictionFields'
+        description: With the envelope's `fields`.
       description: A Prediction (status 200) or a Problem (any other status).
     BatchItem:
       type: object
@@ -1744,6 +1757,17 @@ components:
       required:
       - requests
       properties:
+        fields:
+          type:
+          - array
+          - 'null'
+          items:
+            $ref: '#/components/schemas/Field'
+          description: |-
+            Only these parts of each prediction (e.g. `["max_activation", "muscles.force_N"]`):
+            each 200 result's body is then a PredictionFields, not a whole Prediction. For
+            oracle callers; absent: whole predictions.
+          minItems: 1
         requests:
           type: array
           items: {}
@@ -2348,6 +2372,26 @@ components:
           type: string
         knee:
           type: string
+    Field:
+      type: string
+      description: |-
+        A part of a prediction that a caller may ask for alone (`fields`), for oracle
+        callers that need a few numbers of many predictions. `muscles.*` are columns: one
+        value per muscle, in the order of the full answer's `muscles` (Table A1 order per
+        leg solved, right leg first), so `muscles.name` and `muscles.side` label the others.
+      enum:
+      - max_activation
+      - within_strength
+      - muscles.name
+      - muscles.side
+      - muscles.force_N
+      - muscles.activation
+      - joint_moments_Nm
+      - supports_Nm
+      - seat_reactions_N
+      - joint_reactions_N
+      - solver
+      - emg
     FieldProblem:
       type: object
       required:
@@ -3785,6 +3829,82 @@ components:
           description: |-
             Whether every muscle stays within its strength (max_activation <= 1, to 1e-6):
             false means the strengths given cannot produce the loads in this posture.
+    PredictionAnswer:
+      oneOf:
+      - $ref: '#/components/schemas/Prediction'
+      - $ref: '#/components/schemas/PredictionFields'
+      description: 'The answer of a single prediction: whole, or only the parts `fields` named.'
+    PredictionFields:
+      type: object
+      description: |-
+        The parts of a [`Prediction`] that `fields` named, each as in the full answer
+        (muscle columns as arrays); the parts not named are absent.
+      properties:
+        emg:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/EmgUsed'
+            description: Absent also when the request carried no EMG.
+        joint_moments_Nm:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/PerSide_CoordinateValues'
+        joint_reactions_N:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/PerSide_JointForces'
+        max_activation:
+          type:
+          - number
+          - 'null'
+          format: double
+        muscles.activation:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: Force over strength, one per muscle.
+        muscles.force_N:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: N, one per muscle.
+        muscles.name:
+          type:
+          - array
+          - 'null'
+          items:
+            type: string
+          description: Table A1 names, one per muscle of the full answer.
+        muscles.side:
+          type:
+          - array
+          - 'null'
+          items:
+            $ref: '#/components/schemas/Side'
+        seat_reactions_N:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/PerSide_SeatReactions'
+            description: Absent also when the request has no seat.
+        solver:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/SolverInfo'
+        supports_Nm:
+          oneOf:
+          - type: 'null'
+          - $ref: '#/components/schemas/PerSide_BTreeMap_String_f64'
+        within_strength:
+          type:
+          - boolean
+          - 'null'
+      additionalProperties: false
     PredictionRequest:
       oneOf:
       - $ref: '#/components/schemas/TaskRequest'

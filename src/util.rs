@@ -53,3 +53,15 @@ mod tests {
         assert!(super::shift10(f64::NAN, 2).is_nan());
     }
 }
+
+/// Hands memory freed by a large answer back to the system. glibc's malloc keeps freed
+/// blocks of its per-thread arenas for reuse, so after a batch of 1000 the server's
+/// resident memory would stay at the batch's high-water mark; `malloc_trim` releases
+/// what is free at the top of each arena and unused whole pages inside them.
+pub fn release_freed_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: malloc_trim only walks the allocator's own free lists; it is thread-safe.
+    unsafe {
+        libc::malloc_trim(0);
+    }
+}

@@ -277,3 +277,52 @@ fn connections_over_the_cap_replace_idle_ones_and_wait_for_busy_ones() {
     drop(busy);
     server.stop();
 }
+
+/// The batch answer is streamed (chunked): on a kept-alive connection, as HTTP clients
+/// use it, each batch arrives whole, gzipped or not, and the connection serves the next
+/// request. (A body stream that panicked when polled after its end passed without gzip
+/// and broke every gzipped batch.)
+#[test]
+fn streamed_batches_arrive_whole_on_a_kept_alive_connection() {
+    use http_body_util::{BodyExt, Full};
+    let dir = temp_dir("e2e-stream");
+    let server = Server::start(&dir.join("stream.db"));
+    let addr = server.addr;
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let client = hyper_util::client::legacy::Client::builder(hyper_util::rt::TokioExecutor::new()).build_http::<Full<axum::body::Bytes>>();
+        let batch = json!({"requests": vec![prediction_request(); 40], "fields": ["max_activation"]}).to_string();
+        let single = prediction_request().to_string();
+        let calls = [("/v1/predictions:batch", &batch, Some(40), "gzip"), ("/v1/predictions:batch", &batch, Some(40), "identity"), ("/v1/predictions:batch", &batch, Some(40), "gzip"), ("/v1/predictions?fields=max_activation", &single, None, "gzip")];
+        for (path, body, results, encoding) in calls {
+            let req = axum::http::Request::post(format!("http://{addr}{path}"))
+                .header("authorization", format!("Bearer {READ}"))
+                .header("content-type", "application/json")
+                .header("accept-encoding", encoding)
+                .body(Full::new(axum::body::Bytes::from(body.clone())))
+                .unwrap();
+            let resp = client.request(req).await.unwrap();
+            assert_eq!(resp.status(), 200, "{path}");
+            let gzipped = resp.headers().get("content-encoding").is_some_and(|v| v == "gzip");
+            assert_eq!(gzipped, encoding == "gzip", "{path} {encoding}");
+            let raw = resp.into_body().collect().await.expect("a whole body").to_bytes();
+            let bytes = if gzipped {
+                let mut out = Vec::new();
+                std::io::Read::read_to_end(&mut flate2::read::GzDecoder::new(&raw[..]), &mut out).expect("a whole gzip stream");
+                out
+            } else {
+                raw.to_vec()
+            };
+            let v: Value = serde_json::from_slice(&bytes).unwrap();
+            match results {
+                Some(n) => {
+                    let items = v["results"].as_array().unwrap();
+                    assert_eq!(items.len(), n);
+                    assert!(items.iter().all(|r| r["status"] == 200 && r["body"]["max_activation"].is_number()));
+                }
+                None => assert!(v["max_activation"].is_number()),
+            }
+        }
+    });
+    server.stop();
+}

@@ -291,6 +291,53 @@ async fn batch_answers_one_result_per_request_in_order_and_a_bad_item_fails_only
 }
 
 #[tokio::test]
+async fn batch_fields_answer_only_the_parts_named_with_the_whole_answers_values() {
+    let app = test_app();
+    let good = prediction_request();
+    let whole = app.call("POST", "/v1/predictions", Some(READ), Some(&good.to_string())).await;
+    assert_eq!(whole.status, 200, "{}", whole.text);
+    let fields = ["max_activation", "muscles.force_N", "muscles.activation", "muscles.name", "joint_reactions_N"];
+    let reqs = json!({"requests": [good, {"task": 1}], "fields": fields});
+    let r = app.call("POST", "/v1/predictions:batch", Some(READ), Some(&reqs.to_string())).await;
+    assert_eq!(r.status, 200, "{}", r.text);
+    let item = &r.body["results"][0];
+    assert_eq!(item["status"], 200);
+    let body = item["body"].as_object().unwrap();
+    let mut keys: Vec<&str> = body.keys().map(String::as_str).collect();
+    keys.sort();
+    let mut want = fields.to_vec();
+    want.sort();
+    assert_eq!(keys, want, "exactly the parts named");
+    assert_eq!(body["max_activation"], whole.body["max_activation"]);
+    assert_eq!(body["joint_reactions_N"], whole.body["joint_reactions_N"]);
+    let muscles = whole.body["muscles"].as_array().unwrap();
+    for (column, key) in [("muscles.force_N", "force_N"), ("muscles.activation", "activation"), ("muscles.name", "name")] {
+        let col = body[column].as_array().unwrap();
+        assert_eq!(col.len(), muscles.len(), "{column}: one per muscle");
+        assert!(col.iter().zip(muscles).all(|(c, m)| *c == m[key]), "{column} in the muscles' order");
+    }
+    // A bad item is still its own problem, not a selection.
+    assert_eq!(r.body["results"][1]["status"], 422);
+    assert_eq!(r.body["results"][1]["body"]["field"], "task");
+
+    // The single route's ?fields= gives the same selection.
+    let one = app.call("POST", "/v1/predictions?fields=max_activation,muscles.force_N", Some(READ), Some(&good.to_string())).await;
+    assert_eq!(one.status, 200, "{}", one.text);
+    assert_eq!(one.body.as_object().unwrap().len(), 2);
+    assert_eq!((&one.body["max_activation"], &one.body["muscles.force_N"]), (&body["max_activation"], &body["muscles.force_N"]));
+    for bad in ["", "muscles.force", "max_activation,,solver"] {
+        let r = app.call("POST", &format!("/v1/predictions?fields={bad}"), Some(READ), Some(&good.to_string())).await;
+        assert_eq!(r.status, 422, "{bad:?}: {}", r.text);
+        assert_eq!(r.body["field"], "fields", "{bad:?}: {}", r.text);
+    }
+    for (fields, field) in [(json!([]), "fields"), (json!(["muscles.force"]), "fields[0]"), (json!("max_activation"), "fields")] {
+        let r = app.call("POST", "/v1/predictions:batch", Some(READ), Some(&json!({"requests": [good], "fields": fields}).to_string())).await;
+        assert_eq!(r.status, 422, "{fields}: {}", r.text);
+        assert_eq!(r.body["field"], field, "{fields}: {}", r.text);
+    }
+}
+
+#[tokio::test]
 async fn tuning_runs_start_and_report_per_subject_outcomes() {
     let app = test_app();
     let id = create_subject(&app).await;

@@ -18,7 +18,7 @@ use utoipa::ToSchema;
 pub use crate::subjects::MvcForces;
 pub use crate::tasks::conventions::{Pedal, SeedPosture};
 pub use crate::tasks::request::{Anthropometry, ProfileSelector, PredictionRequest};
-pub use crate::tasks::response::{Prediction, ProfileUsed};
+pub use crate::tasks::response::{Field, Prediction, PredictionFields, ProfileUsed};
 
 /// Deserialises `value` into `T`; a mismatch names the field (`trials[2].pedal.force_x_N`).
 pub fn from_value<T: DeserializeOwned>(value: Value) -> Result<T, ApiError> {
@@ -518,6 +518,12 @@ pub struct BatchRequest {
     /// on its own: an invalid item, of any JSON type, gets its own 422 result.
     #[schema(max_items = 1000)]
     pub requests: Vec<Value>,
+    /// Only these parts of each prediction (e.g. `["max_activation", "muscles.force_N"]`):
+    /// each 200 result's body is then a PredictionFields, not a whole Prediction. For
+    /// oracle callers; absent: whole predictions.
+    #[serde(default)]
+    #[schema(min_items = 1)]
+    pub fields: Option<Vec<Field>>,
 }
 
 /// One batch item: the status and body the single-request endpoint would answer.
@@ -533,6 +539,8 @@ pub struct BatchItem {
 pub enum BatchBody {
     Prediction(Box<Prediction>),
     Problem(Problem),
+    /// With the envelope's `fields`.
+    Fields(Box<PredictionFields>),
 }
 
 #[derive(Serialize, Deserialize, ToSchema)]

@@ -428,3 +428,106 @@ impl Prediction {
     }
 
 }
+
+/// A part of a prediction that a caller may ask for alone (`fields`), for oracle
+/// callers that need a few numbers of many predictions. `muscles.*` are columns: one
+/// value per muscle, in the order of the full answer's `muscles` (Table A1 order per
+/// leg solved, right leg first), so `muscles.name` and `muscles.side` label the others.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+pub enum Field {
+    #[serde(rename = "max_activation")]
+    MaxActivation,
+    #[serde(rename = "within_strength")]
+    WithinStrength,
+    #[serde(rename = "muscles.name")]
+    MuscleNames,
+    #[serde(rename = "muscles.side")]
+    MuscleSides,
+    #[serde(rename = "muscles.force_N")]
+    MuscleForces,
+    #[serde(rename = "muscles.activation")]
+    MuscleActivations,
+    #[serde(rename = "joint_moments_Nm")]
+    JointMoments,
+    #[serde(rename = "supports_Nm")]
+    Supports,
+    #[serde(rename = "seat_reactions_N")]
+    SeatReactions,
+    #[serde(rename = "joint_reactions_N")]
+    JointReactions,
+    #[serde(rename = "solver")]
+    Solver,
+    #[serde(rename = "emg")]
+    Emg,
+}
+
+/// The parts of a [`Prediction`] that `fields` named, each as in the full answer
+/// (muscle columns as arrays); the parts not named are absent.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)] // so that a whole Prediction is never also one (oneOf)
+#[allow(non_snake_case)]
+pub struct PredictionFields {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_activation: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub within_strength: Option<bool>,
+    /// Table A1 names, one per muscle of the full answer.
+    #[serde(default, rename = "muscles.name", skip_serializing_if = "Option::is_none")]
+    pub muscle_names: Option<Vec<String>>,
+    #[serde(default, rename = "muscles.side", skip_serializing_if = "Option::is_none")]
+    pub muscle_sides: Option<Vec<Side>>,
+    /// N, one per muscle.
+    #[serde(default, rename = "muscles.force_N", skip_serializing_if = "Option::is_none")]
+    pub muscle_forces_N: Option<Vec<f64>>,
+    /// Force over strength, one per muscle.
+    #[serde(default, rename = "muscles.activation", skip_serializing_if = "Option::is_none")]
+    pub muscle_activations: Option<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint_moments_Nm: Option<PerSide<CoordinateValues>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub supports_Nm: Option<PerSide<BTreeMap<String, f64>>>,
+    /// Absent also when the request has no seat.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seat_reactions_N: Option<PerSide<SeatReactions>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint_reactions_N: Option<PerSide<JointForces>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub solver: Option<SolverInfo>,
+    /// Absent also when the request carried no EMG.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub emg: Option<EmgUsed>,
+}
+
+impl Prediction {
+    /// Only the parts `fields` names (moved out, nothing copied twice).
+    pub fn select(self, fields: &[Field]) -> PredictionFields {
+        let has = |f: Field| fields.contains(&f);
+        let column = |get: &dyn Fn(&MuscleForce) -> f64| self.muscles.iter().map(get).collect::<Vec<f64>>();
+        let mut out = PredictionFields {
+            max_activation: has(Field::MaxActivation).then_some(self.max_activation),
+            within_strength: has(Field::WithinStrength).then_some(self.within_strength),
+            muscle_sides: has(Field::MuscleSides).then(|| self.muscles.iter().map(|m| m.side).collect()),
+            muscle_forces_N: has(Field::MuscleForces).then(|| column(&|m| m.force_n)),
+            muscle_activations: has(Field::MuscleActivations).then(|| column(&|m| m.activation)),
+            ..PredictionFields::default()
+        };
+        if has(Field::MuscleNames) {
+            out.muscle_names = Some(self.muscles.into_iter().map(|m| m.name).collect());
+        }
+        out.joint_moments_Nm = has(Field::JointMoments).then_some(self.joint_moments_Nm);
+        out.supports_Nm = has(Field::Supports).then_some(self.supports_Nm);
+        out.seat_reactions_N = if has(Field::SeatReactions) { self.seat_reactions_N } else { None };
+        out.joint_reactions_N = has(Field::JointReactions).then_some(self.joint_reactions_N);
+        out.solver = has(Field::Solver).then_some(self.solver);
+        out.emg = if has(Field::Emg) { self.emg } else { None };
+        out
+    }
+}
+
+/// The answer of a single prediction: whole, or only the parts `fields` named.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(untagged)]
+pub enum PredictionAnswer {
+    Whole(Box<Prediction>),
+    Fields(Box<PredictionFields>),
+}

@@ -1,11 +1,15 @@
-use crate::api::dto::{from_value, BatchBody, BatchItem, BatchRequest, BatchResponse, Prediction, PredictionRequest, ProfileSelector, ProfileUsed};
+use crate::api::dto::{from_value, BatchBody, BatchItem, BatchRequest, BatchResponse, Field, Prediction, PredictionRequest, ProfileSelector, ProfileUsed};
 use crate::api::error::ApiError;
 use crate::api::extract::{JsonBody, ReadAccess};
 use crate::api::state::AppState;
 use crate::store::StoreError;
 use crate::tasks::request::{GroupFactors, Strength};
-use crate::tasks::response::EmgSessionUsed;
-use axum::extract::State;
+use crate::tasks::response::{EmgSessionUsed, PredictionAnswer};
+use axum::body::{Body, Bytes};
+use axum::extract::{Query, State};
+use std::collections::HashMap;
+use axum::http::header;
+use axum::response::{IntoResponse, Response};
 use axum::Json;
 use serde_json::Value;
 
@@ -98,42 +102,110 @@ async fn predict_one(app: &AppState, body: Value) -> Result<Prediction, ApiError
 /// `profile_used: {subject_id, profile_id, version}`. With `subject_id`, `session_id`
 /// and `trial` (and `emg_use`), the stored session's EMG for that trial is used, and
 /// `emg.session` says which.
+/// With `?fields=max_activation,muscles.force_N` (the names of a batch's `fields`,
+/// comma-separated), only those parts: a PredictionFields.
 #[utoipa::path(post, path = "/v1/predictions", tag = "predictions", request_body = PredictionRequest,
-    responses((status = 200, description = "The prediction", body = Prediction)),
+    params(("fields" = Option<String>, Query, description = "comma-separated parts of the answer (as a batch's `fields`), e.g. max_activation,muscles.force_N; the answer is then a PredictionFields")),
+    responses((status = 200, description = "The prediction (a PredictionFields with `fields`)", body = PredictionAnswer)),
     security(("bearer" = ["read"])))]
-pub async fn post(_: ReadAccess, State(app): State<AppState>, JsonBody(req): JsonBody) -> Result<Json<Prediction>, ApiError> {
-    Ok(Json(predict_one(&app, req).await?))
+pub async fn post(_: ReadAccess, State(app): State<AppState>, Query(q): Query<HashMap<String, String>>, JsonBody(req): JsonBody) -> Result<Json<PredictionAnswer>, ApiError> {
+    let fields = fields_query(&q)?;
+    let p = predict_one(&app, req).await?;
+    Ok(Json(match fields {
+        Some(f) => PredictionAnswer::Fields(Box::new(p.select(&f))),
+        None => PredictionAnswer::Whole(Box::new(p)),
+    }))
+}
+
+/// `?fields=a,b`: the names serde knows for [`Field`], so the error lists them.
+fn fields_query(q: &HashMap<String, String>) -> Result<Option<Vec<Field>>, ApiError> {
+    let Some(list) = q.get("fields") else { return Ok(None) };
+    if list.trim().is_empty() {
+        return Err(ApiError::invalid("fields", "names no part; name at least one, or leave it out for the whole prediction"));
+    }
+    list.split(',')
+        .map(|name| serde_json::from_value::<Field>(Value::String(name.trim().to_string())).map_err(|e| ApiError::invalid("fields", e.to_string())))
+        .collect::<Result<Vec<_>, _>>()
+        .map(Some)
 }
 
 /// Up to 1000 predictions in one call. Always 200 when the envelope is valid: each
 /// result carries the status and body the single endpoint would have answered, in
-/// request order; a bad item fails only itself.
+/// request order; a bad item fails only itself. With `fields`, each prediction holds
+/// only the parts named. The answer is streamed: results are written in order as they
+/// are solved, a few at a time (so a batch needs memory for a few items, not all).
 #[utoipa::path(post, path = "/v1/predictions:batch", tag = "predictions", request_body = BatchRequest,
     responses((status = 200, description = "One result per request, in order", body = BatchResponse)),
     security(("bearer" = ["read"])))]
-pub async fn batch(_: ReadAccess, State(app): State<AppState>, JsonBody(body): JsonBody) -> Result<Json<BatchResponse>, ApiError> {
-    let BatchRequest { requests } = from_value(body)?;
+pub async fn batch(_: ReadAccess, State(app): State<AppState>, JsonBody(body): JsonBody) -> Result<Response, ApiError> {
+    let BatchRequest { requests, fields } = from_value(body)?;
     if requests.len() > app.limits.batch_max {
         return Err(ApiError::invalid("requests", format!("holds {} requests; at most {} per batch", requests.len(), app.limits.batch_max)));
     }
-    let n = requests.len();
-    let mut set = tokio::task::JoinSet::new();
-    for (i, r) in requests.into_iter().enumerate() {
-        let app = app.clone();
-        set.spawn(async move { (i, predict_one(&app, r).await) });
+    if fields.as_ref().is_some_and(Vec::is_empty) {
+        return Err(ApiError::invalid("fields", "names no part; name at least one, or leave it out for whole predictions"));
     }
-    let mut results: Vec<Option<BatchItem>> = (0..n).map(|_| None).collect();
-    while let Some(done) = set.join_next().await {
-        let (i, r) = done.map_err(|e| ApiError::Internal(format!("batch item: {e}")))?;
-        results[i] = Some(match r {
-            Ok(p) => BatchItem { status: 200, body: BatchBody::Prediction(Box::new(p)) },
-            Err(e) => {
-                if let ApiError::Internal(cause) = &e {
-                    tracing::error!(%cause, item = i, "internal error in batch item");
-                }
-                BatchItem { status: e.status().as_u16(), body: BatchBody::Problem(e.problem()) }
+    // Enough items in flight to keep every solver worker busy while one is written.
+    let window = 2 * app.limits.cpu_workers.max(1);
+    let (tx, rx) = tokio::sync::mpsc::channel::<Bytes>(window);
+    tokio::spawn(async move {
+        let mut todo = requests.into_iter().enumerate();
+        let mut running = std::collections::VecDeque::new();
+        let mut out = b"{\"results\":[".to_vec();
+        loop {
+            while running.len() < window {
+                let Some((i, r)) = todo.next() else { break };
+                let app = app.clone();
+                running.push_back(tokio::spawn(async move { (i, predict_one(&app, r).await) }));
             }
-        });
+            let Some(next) = running.pop_front() else { break };
+            let item = match next.await {
+                Ok((i, r)) => batch_item(i, r, fields.as_deref()),
+                Err(e) => batch_item(usize::MAX, Err(ApiError::Internal(format!("batch item: {e}"))), None),
+            };
+            if !out.ends_with(b"[") {
+                out.push(b',');
+            }
+            serde_json::to_writer(&mut out, &item).expect("a batch item serialises");
+            if tx.send(Bytes::from(std::mem::take(&mut out))).await.is_err() {
+                // The client has gone: stop solving for it.
+                running.iter().for_each(|h| h.abort());
+                return;
+            }
+        }
+        let _ = tx.send(Bytes::from_static(b"]}")).await;
+        drop(running);
+        crate::util::release_freed_memory();
+    });
+    Ok(([(header::CONTENT_TYPE, "application/json")], Body::from_stream(Chunks(rx))).into_response())
+}
+
+/// The batch answer's chunks as a body stream. Ends when the writer hangs up, and stays
+/// ended however often the server polls it afterwards (as hyper may).
+struct Chunks(tokio::sync::mpsc::Receiver<Bytes>);
+
+impl futures_util::Stream for Chunks {
+    type Item = Result<Bytes, std::convert::Infallible>;
+
+    fn poll_next(mut self: std::pin::Pin<&mut Self>, cx: &mut std::task::Context<'_>) -> std::task::Poll<Option<Self::Item>> {
+        self.0.poll_recv(cx).map(|chunk| chunk.map(Ok))
     }
-    Ok(Json(BatchResponse { results: results.into_iter().map(|r| r.expect("every item joined")).collect() }))
+}
+
+fn batch_item(i: usize, r: Result<Prediction, ApiError>, fields: Option<&[Field]>) -> BatchItem {
+    match r {
+        Ok(p) => BatchItem {
+            status: 200,
+            body: match fields {
+                Some(f) => BatchBody::Fields(Box::new(p.select(f))),
+                None => BatchBody::Prediction(Box::new(p)),
+            },
+        },
+        Err(e) => {
+            if let ApiError::Internal(cause) = &e {
+                tracing::error!(%cause, item = i, "internal error in batch item");
+            }
+            BatchItem { status: e.status().as_u16(), body: BatchBody::Problem(e.problem()) }
+        }
+    }
 }

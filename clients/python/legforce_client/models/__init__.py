@@ -33,6 +33,7 @@ from .emg_upload_input_files import EmgUploadInputFiles
 from .emg_use import EmgUse
 from .emg_used import EmgUsed
 from .equations import Equations
+from .field import Field
 from .field_problem import FieldProblem
 from .file_source import FileSource
 from .file_units import FileUnits
@@ -91,6 +92,7 @@ from .per_side_seat_reactions_left import PerSideSeatReactionsLeft
 from .per_side_seat_reactions_right import PerSideSeatReactionsRight
 from .population import Population
 from .prediction import Prediction
+from .prediction_fields import PredictionFields
 from .problem import Problem
 from .profile_page import ProfilePage
 from .profile_selector_type_0 import ProfileSelectorType0
@@ -178,6 +180,7 @@ __all__ = (
     "EmgUse",
     "EmgUsed",
     "Equations",
+    "Field",
     "FieldProblem",
     "FileSource",
     "FileUnits",
@@ -236,6 +239,7 @@ __all__ = (
     "PerSideSeatReactionsRight",
     "Population",
     "Prediction",
+    "PredictionFields",
     "Problem",
     "ProfilePage",
     "ProfileSelectorType0",

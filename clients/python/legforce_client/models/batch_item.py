@@ -8,6 +8,7 @@ from attrs import field as _attrs_field
 
 if TYPE_CHECKING:
     from ..models.prediction import Prediction
+    from ..models.prediction_fields import PredictionFields
     from ..models.problem import Problem
 
 
@@ -19,19 +20,22 @@ class BatchItem:
     """One batch item: the status and body the single-request endpoint would answer.
 
     Attributes:
-        body (Prediction | Problem): A Prediction (status 200) or a Problem (any other status).
+        body (Prediction | PredictionFields | Problem): A Prediction (status 200) or a Problem (any other status).
         status (int):
     """
 
-    body: Prediction | Problem
+    body: Prediction | PredictionFields | Problem
     status: int
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.prediction import Prediction  # noqa: PLC0415
+        from ..models.problem import Problem  # noqa: PLC0415
 
         body: dict[str, Any]
         if isinstance(self.body, Prediction):
+            body = self.body.to_dict()
+        elif isinstance(self.body, Problem):
             body = self.body.to_dict()
         else:
             body = self.body.to_dict()
@@ -52,11 +56,12 @@ class BatchItem:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.prediction import Prediction  # noqa: PLC0415
+        from ..models.prediction_fields import PredictionFields  # noqa: PLC0415
         from ..models.problem import Problem  # noqa: PLC0415
 
         d = dict(src_dict)
 
-        def _parse_body(data: object) -> Prediction | Problem:
+        def _parse_body(data: object) -> Prediction | PredictionFields | Problem:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -65,11 +70,19 @@ class BatchItem:
                 return componentsschemas_batch_body_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_batch_body_type_1 = Problem.from_dict(data)
+
+                return componentsschemas_batch_body_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_batch_body_type_1 = Problem.from_dict(data)
+            componentsschemas_batch_body_type_2 = PredictionFields.from_dict(data)
 
-            return componentsschemas_batch_body_type_1
+            return componentsschemas_batch_body_type_2
 
         body = _parse_body(d.pop("body"))
 

@@ -104,7 +104,9 @@ def sync_detailed(
 
      Up to 1000 predictions in one call. Always 200 when the envelope is valid: each
     result carries the status and body the single endpoint would have answered, in
-    request order; a bad item fails only itself.
+    request order; a bad item fails only itself. With `fields`, each prediction holds
+    only the parts named. The answer is streamed: results are written in order as they
+    are solved, a few at a time (so a batch needs memory for a few items, not all).
 
     Args:
         body (BatchRequest):
@@ -137,7 +139,9 @@ def sync(
 
      Up to 1000 predictions in one call. Always 200 when the envelope is valid: each
     result carries the status and body the single endpoint would have answered, in
-    request order; a bad item fails only itself.
+    request order; a bad item fails only itself. With `fields`, each prediction holds
+    only the parts named. The answer is streamed: results are written in order as they
+    are solved, a few at a time (so a batch needs memory for a few items, not all).
 
     Args:
         body (BatchRequest):
@@ -165,7 +169,9 @@ async def asyncio_detailed(
 
      Up to 1000 predictions in one call. Always 200 when the envelope is valid: each
     result carries the status and body the single endpoint would have answered, in
-    request order; a bad item fails only itself.
+    request order; a bad item fails only itself. With `fields`, each prediction holds
+    only the parts named. The answer is streamed: results are written in order as they
+    are solved, a few at a time (so a batch needs memory for a few items, not all).
 
     Args:
         body (BatchRequest):
@@ -196,7 +202,9 @@ async def asyncio(
 
      Up to 1000 predictions in one call. Always 200 when the envelope is valid: each
     result carries the status and body the single endpoint would have answered, in
-    request order; a bad item fails only itself.
+    request order; a bad item fails only itself. With `fields`, each prediction holds
+    only the parts named. The answer is streamed: results are written in order as they
+    are solved, a few at a time (so a batch needs memory for a few items, not all).
 
     Args:
         body (BatchRequest):

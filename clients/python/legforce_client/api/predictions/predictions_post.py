@@ -7,20 +7,29 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.load_case_request import LoadCaseRequest
 from ...models.prediction import Prediction
+from ...models.prediction_fields import PredictionFields
 from ...models.problem import Problem
 from ...models.task_request import TaskRequest
-from ...types import Response
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     *,
     body: LoadCaseRequest | TaskRequest,
+    fields: str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
+
+    params: dict[str, Any] = {}
+
+    params["fields"] = fields
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/predictions",
+        "params": params,
     }
 
     if isinstance(body, TaskRequest):
@@ -34,9 +43,27 @@ def _get_kwargs(
     return _kwargs
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Prediction | Problem | None:
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Prediction | PredictionFields | Problem | None:
     if response.status_code == 200:
-        response_200 = Prediction.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> Prediction | PredictionFields:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_prediction_answer_type_0 = Prediction.from_dict(data)
+
+                return componentsschemas_prediction_answer_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_prediction_answer_type_1 = PredictionFields.from_dict(data)
+
+            return componentsschemas_prediction_answer_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -88,7 +115,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Prediction | Problem]:
+) -> Response[Prediction | PredictionFields | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -101,7 +128,8 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: LoadCaseRequest | TaskRequest,
-) -> Response[Prediction | Problem]:
+    fields: str | Unset = UNSET,
+) -> Response[Prediction | PredictionFields | Problem]:
     """Muscle forces for one braking or bracing posture
 
      Muscle forces for one braking or bracing posture: predict_value's request, or
@@ -110,8 +138,11 @@ def sync_detailed(
     `profile_used: {subject_id, profile_id, version}`. With `subject_id`, `session_id`
     and `trial` (and `emg_use`), the stored session's EMG for that trial is used, and
     `emg.session` says which.
+    With `?fields=max_activation,muscles.force_N` (the names of a batch's `fields`,
+    comma-separated), only those parts: a PredictionFields.
 
     Args:
+        fields (str | Unset):
         body (LoadCaseRequest | TaskRequest): A prediction request: a task request (`task`, with
             `posture` and `pedal`) or a
             generic load case (`loads`, with `posture`). Cross-field rules the schema does
@@ -133,11 +164,12 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Prediction | Problem]
+        Response[Prediction | PredictionFields | Problem]
     """
 
     kwargs = _get_kwargs(
         body=body,
+        fields=fields,
     )
 
     response = client.get_httpx_client().request(
@@ -151,7 +183,8 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: LoadCaseRequest | TaskRequest,
-) -> Prediction | Problem | None:
+    fields: str | Unset = UNSET,
+) -> Prediction | PredictionFields | Problem | None:
     """Muscle forces for one braking or bracing posture
 
      Muscle forces for one braking or bracing posture: predict_value's request, or
@@ -160,8 +193,11 @@ def sync(
     `profile_used: {subject_id, profile_id, version}`. With `subject_id`, `session_id`
     and `trial` (and `emg_use`), the stored session's EMG for that trial is used, and
     `emg.session` says which.
+    With `?fields=max_activation,muscles.force_N` (the names of a batch's `fields`,
+    comma-separated), only those parts: a PredictionFields.
 
     Args:
+        fields (str | Unset):
         body (LoadCaseRequest | TaskRequest): A prediction request: a task request (`task`, with
             `posture` and `pedal`) or a
             generic load case (`loads`, with `posture`). Cross-field rules the schema does
@@ -183,12 +219,13 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Prediction | Problem
+        Prediction | PredictionFields | Problem
     """
 
     return sync_detailed(
         client=client,
         body=body,
+        fields=fields,
     ).parsed
 
 
@@ -196,7 +233,8 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: LoadCaseRequest | TaskRequest,
-) -> Response[Prediction | Problem]:
+    fields: str | Unset = UNSET,
+) -> Response[Prediction | PredictionFields | Problem]:
     """Muscle forces for one braking or bracing posture
 
      Muscle forces for one braking or bracing posture: predict_value's request, or
@@ -205,8 +243,11 @@ async def asyncio_detailed(
     `profile_used: {subject_id, profile_id, version}`. With `subject_id`, `session_id`
     and `trial` (and `emg_use`), the stored session's EMG for that trial is used, and
     `emg.session` says which.
+    With `?fields=max_activation,muscles.force_N` (the names of a batch's `fields`,
+    comma-separated), only those parts: a PredictionFields.
 
     Args:
+        fields (str | Unset):
         body (LoadCaseRequest | TaskRequest): A prediction request: a task request (`task`, with
             `posture` and `pedal`) or a
             generic load case (`loads`, with `posture`). Cross-field rules the schema does
@@ -228,11 +269,12 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Prediction | Problem]
+        Response[Prediction | PredictionFields | Problem]
     """
 
     kwargs = _get_kwargs(
         body=body,
+        fields=fields,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -244,7 +286,8 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: LoadCaseRequest | TaskRequest,
-) -> Prediction | Problem | None:
+    fields: str | Unset = UNSET,
+) -> Prediction | PredictionFields | Problem | None:
     """Muscle forces for one braking or bracing posture
 
      Muscle forces for one braking or bracing posture: predict_value's request, or
@@ -253,8 +296,11 @@ async def asyncio(
     `profile_used: {subject_id, profile_id, version}`. With `subject_id`, `session_id`
     and `trial` (and `emg_use`), the stored session's EMG for that trial is used, and
     `emg.session` says which.
+    With `?fields=max_activation,muscles.force_N` (the names of a batch's `fields`,
+    comma-separated), only those parts: a PredictionFields.
 
     Args:
+        fields (str | Unset):
         body (LoadCaseRequest | TaskRequest): A prediction request: a task request (`task`, with
             `posture` and `pedal`) or a
             generic load case (`loads`, with `posture`). Cross-field rules the schema does
@@ -276,12 +322,13 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Prediction | Problem
+        Prediction | PredictionFields | Problem
     """
 
     return (
         await asyncio_detailed(
             client=client,
             body=body,
+            fields=fields,
         )
     ).parsed
