@@ -1,6 +1,9 @@
 //! Latency distribution of predictions over the study's 144 Appendix C trials
 //! (each subject's own dimensions and Table 4-2 factors), every stage included.
-//! `cargo run --release --example latency -- [ROUNDS]` prints p50/p90/p99 per task.
+//! `cargo run --release --example latency -- [ROUNDS] [RANDOM]` prints p50/p90/p99 per
+//! task, then the same over RANDOM (default 10,000) random one-foot braking problems
+//! (fixed seed: the study's mean subject, postures and pedal loads drawn across the
+//! study's ranges), with how often stage 2's certified dual path answered.
 
 use legforce::model::Model;
 use legforce::tasks::{predict, PredictionRequest};
@@ -30,9 +33,42 @@ fn main() {
             if *both { two.push(us) } else { one.push(us) }
         }
     }
-    for (name, mut v) in [("one_foot_braking (1 leg)", one), ("two_foot_bracing (2 legs)", two)] {
-        v.sort_by(|a, b| a.partial_cmp(b).unwrap());
-        let p = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize];
-        println!("{name}: n = {}, p50 {:.0} us, p90 {:.0} us, p99 {:.0} us, max {:.0} us", v.len(), p(0.5), p(0.9), p(0.99), v[v.len() - 1]);
+    for (name, v) in [("one_foot_braking (1 leg)", one), ("two_foot_bracing (2 legs)", two)] {
+        report(name, v);
     }
+
+    let count: usize = std::env::args().nth(2).and_then(|a| a.parse().ok()).unwrap_or(10_000);
+    let mut rng = 0x5eed_u64;
+    let mut uniform = |lo: f64, hi: f64| {
+        rng = rng.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = rng;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        lo + (hi - lo) * ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut times, mut certified) = (Vec::new(), 0);
+    for _ in 0..count {
+        let r = serde_json::json!({
+            "subject": {"mass_kg": 74.4, "stature_cm": 178.4, "hip_to_hip_cm": 16.7, "femur_cm": 42.8, "leg_cm": 41.2},
+            "strength": {"groups": {"knee_flexors": 0.6225, "knee_extensors": 0.561, "hip_abductors": 0.554, "hip_adductors": 0.593}},
+            "task": "one_foot_braking",
+            "posture": {"convention": "seed", "hip_flexion": uniform(110.0, 130.0), "hip_abduction": uniform(90.0, 98.0), "knee": uniform(95.0, 150.0), "ankle": uniform(80.0, 100.0)},
+            "pedal": {"force_x_N": uniform(100.0, 700.0), "force_y_N": uniform(50.0, 400.0), "torque_z_Nm": uniform(0.0, 35.0)},
+        })
+        .to_string();
+        let t = Instant::now();
+        let req: PredictionRequest = legforce::input::parse_json(&r).expect("a random problem parses");
+        let out = predict(&model, &req).expect("a random problem solves");
+        std::hint::black_box(serde_json::to_string(&out).unwrap());
+        times.push(t.elapsed().as_secs_f64() * 1e6);
+        certified += out.solver.stages.iter().any(|s| s.name == "min-norm-dual" && s.status == "Certified") as usize;
+    }
+    report(&format!("{count} random one-foot braking problems"), times);
+    println!("stage 2 answered by the certified dual path: {certified} of {count}");
+}
+
+fn report(name: &str, mut v: Vec<f64>) {
+    v.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let p = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize];
+    println!("{name}: n = {}, p50 {:.0} us, p90 {:.0} us, p99 {:.0} us, max {:.0} us", v.len(), p(0.5), p(0.9), p(0.99), v[v.len() - 1]);
 }
