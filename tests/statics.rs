@@ -96,3 +96,90 @@ fn a_one_joint_muscle_loads_only_the_joint_it_crosses() {
     assert!((muscle.ankle + pull).norm() < 1e-9);
     assert!(muscle.knee.norm() < 1e-12 && muscle.hip.norm() < 1e-12);
 }
+
+/// Body `b` is in the distal subtree of coordinate `k` (the model's structure, read directly).
+fn distal(model: &Model, b: legforce::model::BodyId, k: usize) -> bool {
+    model.coordinate_mask[b.0 as usize] & (1 << k) != 0
+}
+
+#[test]
+fn a_muscle_of_several_elements_pulls_with_each_elements_share_of_its_force() {
+    let model = Model::embedded();
+    let mut ws = Workspace::new(&model);
+    let side = Side::Left;
+    let q = LegPosture::from_degrees([80.0, -8.0, 5.0, -70.0, 10.0, 3.0]);
+    forward_kinematics(&model, &mut ws, side, &q, &Isometry3::identity());
+    let mut checked = 0;
+    for (row, &mi) in model.leg(side).muscles.iter().enumerate() {
+        let elements = &model.muscles[mi].elements;
+        if elements.len() < 2 {
+            continue;
+        }
+        let f = 1000.0;
+        let mut forces = vec![0.0; 35];
+        forces[row] = f;
+        let (total, muscle) = joint_reactions(&model, &ws, side, &q, &[], false, &forces);
+        // With no loads and no weight the joints carry the muscle alone.
+        assert_eq!((total.hip, total.knee, total.ankle), (muscle.hip, muscle.knee, muscle.ankle));
+        // By hand: each element, with its share of f, pulls the distal subtree at every
+        // segment that leaves it, towards the proximal attachment.
+        for (k, got) in [(0, muscle.hip), (3, muscle.knee), (4, muscle.ankle)] {
+            let mut on_distal = Vector3::zeros();
+            for e in elements {
+                let pts = active_points(&model, &ws, e, &q);
+                for w in pts.windows(2) {
+                    let ((ba, pa), (bb, pb)) = (w[0], w[1]);
+                    match (distal(&model, ba, k), distal(&model, bb, k)) {
+                        (true, false) => on_distal += (pb - pa).normalize() * (e.share * f),
+                        (false, true) => on_distal += (pa - pb).normalize() * (e.share * f),
+                        _ => {}
+                    }
+                }
+            }
+            // The joint's force on the distal subtree balances the muscle's pull.
+            assert!((got + on_distal).norm() < 1e-9 * f, "{} coordinate {k}: {got:?} vs {:?}", model.muscle_names[row], -on_distal);
+        }
+        assert!((elements.iter().map(|e| e.share).sum::<f64>() - 1.0).abs() < 1e-12);
+        checked += 1;
+    }
+    // Gastrocnemius (medial and lateral heads) and iliopsoas (iliacus and psoas).
+    assert_eq!(checked, 2, "the study's model has two muscles of two elements per leg");
+}
+
+#[test]
+fn joint_reactions_superpose_and_do_not_depend_on_the_direction_of_a_path() {
+    let model = Model::embedded();
+    let mut reversed = model.clone();
+    for m in &mut reversed.muscles {
+        for e in &mut m.elements {
+            e.path.reverse();
+        }
+    }
+    let side = Side::Right;
+    let q = LegPosture::from_degrees([70.0, -5.0, 3.0, -60.0, 5.0, 2.0]);
+    let calcn = model.body_id("calcn_r").unwrap();
+    let loads = vec![Load { body: calcn, point_m: Vector3::new(0.12, -0.01, 0.0), force_n: Vector3::new(-500.0, 300.0, 20.0), moment_nm: Vector3::zeros() }];
+    // Every muscle pulling, 100 to 3500 N.
+    let forces: Vec<f64> = (0..35).map(|i| 100.0 + 100.0 * i as f64).collect();
+    let zero = vec![0.0; 35];
+    let mut ws = Workspace::new(&model);
+    forward_kinematics(&model, &mut ws, side, &q, &pelvis());
+    let (all, muscle) = joint_reactions(&model, &ws, side, &q, &loads, true, &forces);
+    let (passive, none) = joint_reactions(&model, &ws, side, &q, &loads, true, &zero);
+    let (alone, alone_muscle) = joint_reactions(&model, &ws, side, &q, &[], false, &forces);
+    let mut ws_r = Workspace::new(&reversed);
+    forward_kinematics(&reversed, &mut ws_r, side, &q, &pelvis());
+    let (all_r, muscle_r) = joint_reactions(&reversed, &ws_r, side, &q, &loads, true, &forces);
+    let pairs = |a: &legforce::geometry::statics::JointReactions| [a.hip, a.knee, a.ankle];
+    for j in 0..3 {
+        // Statics is linear: loads and weight, plus the muscles alone.
+        assert!((pairs(&all)[j] - (pairs(&passive)[j] + pairs(&alone)[j])).norm() < 1e-9 * 3500.0, "joint {j}");
+        assert_eq!(pairs(&none)[j], Vector3::zeros());
+        assert!((pairs(&alone)[j] - pairs(&alone_muscle)[j]).norm() < 1e-9 * 3500.0, "joint {j}: no loads, the muscles alone");
+        assert!((pairs(&muscle)[j] - pairs(&alone_muscle)[j]).norm() < 1e-9 * 3500.0);
+        // A path is a line of pulls: walked backwards it pulls the same.
+        assert!((pairs(&all)[j] - pairs(&all_r)[j]).norm() < 1e-9 * 3500.0, "joint {j} reversed paths");
+        assert!((pairs(&muscle)[j] - pairs(&muscle_r)[j]).norm() < 1e-9 * 3500.0, "joint {j} reversed paths, muscle part");
+        assert!(pairs(&muscle)[j].norm() > 100.0, "joint {j}: the muscles load it");
+    }
+}
