@@ -20,6 +20,8 @@
 #   MUTANTS_RETRY=1     test again only the mutants an earlier run of the same target
 #                       missed or timed out (after new tests), into OUT/TARGET-retry;
 #                       the report then counts the earlier run with the retry's outcomes.
+#   MUTANTS_SKIP_BASELINE=1  do not build and test the unmutated tree first (saves its
+#                       build, 1.5 to 2 min; only when its tests are known to pass).
 #   MUTANTS_REPORT_ONLY=1  print the report of the runs in MUTANTS_OUT, run nothing.
 #
 # The report: per module, caught / (caught + missed) as the kill rate, with timeouts and
@@ -44,7 +46,7 @@ OUT=${MUTANTS_OUT:-mutants.out}
 # mutant several times over; the closed cases and the simplex comparisons cover the same code.
 tests_for() {
   case "$1" in
-    recruit) echo "recruit_closed_cases recruit_contacts recruit_vs_lp recruit_emg recruit_geometry_vs_lp predict" ;;
+    recruit) echo "recruit_closed_cases recruit_edges recruit_contacts recruit_vs_lp recruit_emg recruit_geometry_vs_lp predict" ;;
     geometry) echo "geometry_vs_opensim statics moment_arm_definition geometry_edges recruit_geometry_vs_lp predict" ;;
     tasks) echo "predict contract_ranges recruit_geometry_vs_lp seat export_fe" ;;
     tuning) echo "tuning emg_to_tuning validation_report --lib" ;;
@@ -142,6 +144,7 @@ for target in "$@"; do
     case "$t" in --*) args+=("--cargo-arg=$t") ;; *) args+=("--cargo-arg=--test=$t") ;; esac
   done
   [ -n "${MUTANTS_SHARD:-}" ] && args+=(--shard "$MUTANTS_SHARD")
+  [ "${MUTANTS_SKIP_BASELINE:-}" = 1 ] && args+=(--baseline=skip)
   name=$(echo "$target" | tr '/*,' '___')
   if [ "${MUTANTS_RETRY:-}" = 1 ]; then
     earlier="$OUT/$name/mutants.out"
