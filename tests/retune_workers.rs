@@ -95,9 +95,15 @@ fn three_workers_share_a_run_and_take_over_a_killed_workers_subject(db: &Db) {
     assert_eq!(db.query_i64("SELECT count(*) FROM tuning_runs"), 1);
 
     // Kill worker 0 while it holds a lease on a pending subject (after a few results,
-    // so it has done work that must be kept).
+    // so it has done work that must be kept). It is stopped (SIGSTOP) before the lease
+    // is checked, so that it cannot finish that subject between the check and the kill;
+    // a commit it had already sent gets 100 ms to land before the check.
     let victim = workers[0].child.id();
     let mine = format!("SELECT count(*) FROM tuning_run_subjects WHERE run_id = {run} AND status = 'pending' AND claimed_by LIKE '%:{victim}:%'");
+    let signal = |sig| {
+        // SAFETY: kill(2) on our own child's pid; it has not been waited for, so the pid is its.
+        assert_eq!(unsafe { libc::kill(victim as libc::pid_t, sig) }, 0);
+    };
     let t = Instant::now();
     loop {
         while let Ok(l) = workers[0].lines.try_recv() {
@@ -105,12 +111,17 @@ fn three_workers_share_a_run_and_take_over_a_killed_workers_subject(db: &Db) {
         }
         let done0 = seen[0].iter().filter(|l| l.starts_with('[')).count();
         if done0 >= 3 && db.query_i64(&mine) == 1 {
-            break;
+            signal(libc::SIGSTOP);
+            std::thread::sleep(Duration::from_millis(100));
+            if db.query_i64(&mine) == 1 {
+                break;
+            }
+            signal(libc::SIGCONT);
         }
         assert!(t.elapsed() < Duration::from_secs(120), "worker 0 never held a lease after 3 results");
         std::thread::sleep(Duration::from_millis(2));
     }
-    workers[0].child.kill().unwrap(); // SIGKILL: no chance to release its claim
+    workers[0].child.kill().unwrap(); // SIGKILL (also of a stopped process): no chance to release its claim
     workers[0].child.wait().unwrap();
     let orphan = db.query_i64(&format!(
         "SELECT subject_id FROM tuning_run_subjects WHERE run_id = {run} AND status = 'pending' AND claimed_by LIKE '%:{victim}:%'"
