@@ -38,14 +38,8 @@ fn main() {
     }
 
     let count: usize = std::env::args().nth(2).and_then(|a| a.parse().ok()).unwrap_or(10_000);
-    let mut rng = 0x5eed_u64;
-    let mut uniform = |lo: f64, hi: f64| {
-        rng = rng.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = rng;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        lo + (hi - lo) * ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = legforce::util::SplitMix64::new(0x5eed);
+    let mut uniform = |lo: f64, hi: f64| rng.uniform(lo, hi);
     let (mut times, mut certified) = (Vec::new(), 0);
     for _ in 0..count {
         let r = serde_json::json!({

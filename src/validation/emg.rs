@@ -10,9 +10,11 @@
 //! agonists, the own-EMG run would beat both EMG controls on the held-out channels.
 
 use super::plot::{grouped_bars, Bars};
+use super::predictions::read_json;
 use crate::model::{Model, Side};
 use crate::tasks::response::Prediction;
 use crate::tasks::{channels, predict_case, PredictionRequest};
+use crate::util::SplitMix64;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -46,11 +48,6 @@ struct Trial {
 
 /// The channels on the three-part gluteals: each part is bound at the channel's level.
 const GLUTEAL: [&str; 2] = ["GMED", "GMAX"];
-
-fn read(path: &Path) -> Result<Value, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
-}
 
 /// A trial's EMG as a request's `emg` map. Values below 0 (baseline noise, down to
 /// -0.01 in Appendix C) enter as 0, as the service does with stored sessions; the
@@ -107,22 +104,9 @@ fn solve(model: &Model, mut req: Value, emg: Option<Value>) -> Result<Solved, St
     Ok(Solved { predicted, applied, relaxed_by, knee_n: norm(&reactions.knee), hip_n: norm(&reactions.hip), relaxed: leg.map_or(0, |l| l.relaxed.len()) })
 }
 
-/// splitmix64: a small seeded generator, so the report regenerates identically.
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn below(&mut self, n: usize) -> usize {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) % n as u64) as usize
-    }
-}
-
 /// Sattolo's algorithm: a random cyclic permutation, so no subject keeps its own EMG.
 fn cyclic_shuffle(n: usize, seed: u64) -> Vec<usize> {
-    let mut rng = SplitMix(seed);
+    let mut rng = SplitMix64::new(seed);
     let mut p: Vec<usize> = (0..n).collect();
     for i in (1..n).rev() {
         p.swap(i, rng.below(i));
@@ -135,7 +119,7 @@ const BOOTSTRAP: usize = 2000;
 const BOOTSTRAP_SEED: u64 = 1515;
 
 fn run_all(model: &Model, subjects_dir: &Path, progress: &mut dyn FnMut(&str)) -> Result<(Vec<Trial>, usize, Vec<usize>), String> {
-    let subjects: Vec<Value> = (1..=12).map(|i| read(&subjects_dir.join(format!("subject{i:02}.json")))).collect::<Result<_, _>>()?;
+    let subjects: Vec<Value> = (1..=12).map(|i| read_json(&subjects_dir.join(format!("subject{i:02}.json")))).collect::<Result<_, _>>()?;
     let donor = cyclic_shuffle(subjects.len(), SHUFFLE_SEED);
     let mut clamped = 0;
     let mut trials = vec![];
@@ -233,17 +217,17 @@ pub fn section(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dy
     let all: Vec<usize> = (0..trials.len()).collect();
     let mut corr = vec![vec![f64::NAN; 12]; RUNS.len()];
     let mut rms = vec![vec![f64::NAN; 12]; RUNS.len()];
+    let mut held_out = [0usize; 12];
     for (j, ch) in channels::CHANNELS.iter().enumerate() {
         let mut cells = vec![];
-        let mut n = 0;
         for r in 0..RUNS.len() {
             let (c, e, k) = held_out_stats(&trials, &all, r, j);
             corr[r][j] = c;
             rms[r][j] = e;
-            n = k;
+            held_out[j] = k;
             cells.push(format!("{} | {}", r2(c), if k > 0 { format!("{e:.3}") } else { "none held out".into() }));
         }
-        writeln!(md, "| {ch} | {n} | {} |", cells.join(" | ")).unwrap();
+        writeln!(md, "| {ch} | {} | {} |", held_out[j], cells.join(" | ")).unwrap();
     }
     writeln!(md).unwrap();
 
@@ -306,7 +290,7 @@ pub fn section(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dy
     writeln!(md, "The own-EMG bounds change the median trial's knee reaction by {} and its hip reaction by {}; EMG of the other trial by {} and {}, of the other subject by {} and {}.{}{}\n", pct(median_ratio(OWN, knee)), pct(median_ratio(OWN, hip)), pct(median_ratio(2, knee)), pct(median_ratio(2, hip)), pct(median_ratio(3, knee)), pct(median_ratio(3, hip)), same_rise, gluteal).unwrap();
 
     let series = |v: &Vec<Vec<f64>>| RUNS.iter().enumerate().map(|(r, name)| (name.to_string(), v[r].clone())).collect::<Vec<_>>();
-    let cats: Vec<String> = channels::CHANNELS.iter().enumerate().map(|(j, c)| format!("{c} (n={})", held_out_stats(&trials, &all, 0, j).2)).collect();
+    let cats: Vec<String> = channels::CHANNELS.iter().enumerate().map(|(j, c)| format!("{c} (n={})", held_out[j])).collect();
     grouped_bars(
         &out.join("emg_held_out.svg"),
         "Held-out channels, 144 trials: own-EMG antagonist bounds against three controls",
@@ -322,7 +306,7 @@ pub fn section(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dy
 /// EMG minus that of run r) over bootstrap resamples of the trials; a channel enters a
 /// resample's mean when both runs' correlations are defined in it. Index OWN is unused.
 fn bootstrap_differences(trials: &[Trial], scored: &[usize]) -> Vec<(f64, f64)> {
-    let mut rng = SplitMix(BOOTSTRAP_SEED);
+    let mut rng = SplitMix64::new(BOOTSTRAP_SEED);
     let mut diffs = vec![Vec::with_capacity(BOOTSTRAP); RUNS.len()];
     for _ in 0..BOOTSTRAP {
         let pick: Vec<usize> = (0..trials.len()).map(|_| rng.below(trials.len())).collect();

@@ -28,7 +28,7 @@ const ACTIVE_N: f64 = 0.5;
 /// Total muscle mass of both legs the study's FE model carries, kg (chapter 2, section 2.2 text).
 const STUDY_MUSCLE_MASS_KG: f64 = 17.75;
 
-fn read_json(path: &Path) -> Result<Value, String> {
+pub(super) fn read_json(path: &Path) -> Result<Value, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
