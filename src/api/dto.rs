@@ -543,6 +543,15 @@ pub enum BatchBody {
     Fields(Box<PredictionFields>),
 }
 
+impl From<crate::tasks::response::PredictionAnswer> for BatchBody {
+    fn from(a: crate::tasks::response::PredictionAnswer) -> BatchBody {
+        match a {
+            crate::tasks::response::PredictionAnswer::Whole(p) => BatchBody::Prediction(p),
+            crate::tasks::response::PredictionAnswer::Fields(f) => BatchBody::Fields(f),
+        }
+    }
+}
+
 #[derive(Serialize, Deserialize, ToSchema)]
 pub struct BatchResponse {
     pub results: Vec<BatchItem>,

@@ -499,6 +499,14 @@ pub struct PredictionFields {
 }
 
 impl Prediction {
+    /// The whole prediction, or with `fields` only the parts it names.
+    pub fn answer(self, fields: Option<&[Field]>) -> PredictionAnswer {
+        match fields {
+            Some(f) => PredictionAnswer::Fields(Box::new(self.select(f))),
+            None => PredictionAnswer::Whole(Box::new(self)),
+        }
+    }
+
     /// Only the parts `fields` names (moved out, nothing copied twice).
     pub fn select(self, fields: &[Field]) -> PredictionFields {
         let has = |f: Field| fields.contains(&f);

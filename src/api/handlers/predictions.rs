@@ -111,17 +111,17 @@ async fn predict_one(app: &AppState, body: Value) -> Result<Prediction, ApiError
 pub async fn post(_: ReadAccess, State(app): State<AppState>, Query(q): Query<HashMap<String, String>>, JsonBody(req): JsonBody) -> Result<Json<PredictionAnswer>, ApiError> {
     let fields = fields_query(&q)?;
     let p = predict_one(&app, req).await?;
-    Ok(Json(match fields {
-        Some(f) => PredictionAnswer::Fields(Box::new(p.select(&f))),
-        None => PredictionAnswer::Whole(Box::new(p)),
-    }))
+    Ok(Json(p.answer(fields.as_deref())))
 }
+
+/// The refusal of a `fields` that names nothing (batch or query).
+const NO_FIELDS: &str = "names no part; name at least one, or leave it out for whole predictions";
 
 /// `?fields=a,b`: the names serde knows for [`Field`], so the error lists them.
 fn fields_query(q: &HashMap<String, String>) -> Result<Option<Vec<Field>>, ApiError> {
     let Some(list) = q.get("fields") else { return Ok(None) };
     if list.trim().is_empty() {
-        return Err(ApiError::invalid("fields", "names no part; name at least one, or leave it out for the whole prediction"));
+        return Err(ApiError::invalid("fields", NO_FIELDS));
     }
     list.split(',')
         .map(|name| serde_json::from_value::<Field>(Value::String(name.trim().to_string())).map_err(|e| ApiError::invalid("fields", e.to_string())))
@@ -143,7 +143,7 @@ pub async fn batch(_: ReadAccess, State(app): State<AppState>, JsonBody(body): J
         return Err(ApiError::invalid("requests", format!("holds {} requests; at most {} per batch", requests.len(), app.limits.batch_max)));
     }
     if fields.as_ref().is_some_and(Vec::is_empty) {
-        return Err(ApiError::invalid("fields", "names no part; name at least one, or leave it out for whole predictions"));
+        return Err(ApiError::invalid("fields", NO_FIELDS));
     }
     // Enough items in flight to keep every solver worker busy while one is written.
     let window = 2 * app.limits.cpu_workers.max(1);
@@ -156,51 +156,34 @@ pub async fn batch(_: ReadAccess, State(app): State<AppState>, JsonBody(body): J
             while running.len() < window {
                 let Some((i, r)) = todo.next() else { break };
                 let app = app.clone();
-                running.push_back(tokio::spawn(async move { (i, predict_one(&app, r).await) }));
+                running.push_back((i, tokio::spawn(async move { predict_one(&app, r).await })));
             }
-            let Some(next) = running.pop_front() else { break };
-            let item = match next.await {
-                Ok((i, r)) => batch_item(i, r, fields.as_deref()),
-                Err(e) => batch_item(usize::MAX, Err(ApiError::Internal(format!("batch item: {e}"))), None),
-            };
+            let Some((i, next)) = running.pop_front() else { break };
+            let r = next.await.unwrap_or_else(|e| Err(ApiError::Internal(format!("batch item: {e}"))));
+            let item = batch_item(i, r, fields.as_deref());
             if !out.ends_with(b"[") {
                 out.push(b',');
             }
             serde_json::to_writer(&mut out, &item).expect("a batch item serialises");
             if tx.send(Bytes::from(std::mem::take(&mut out))).await.is_err() {
                 // The client has gone: stop solving for it.
-                running.iter().for_each(|h| h.abort());
+                running.iter().for_each(|(_, h)| h.abort());
                 return;
             }
         }
         let _ = tx.send(Bytes::from_static(b"]}")).await;
-        drop(running);
         crate::util::release_freed_memory();
     });
-    Ok(([(header::CONTENT_TYPE, "application/json")], Body::from_stream(Chunks(rx))).into_response())
-}
-
-/// The batch answer's chunks as a body stream. Ends when the writer hangs up, and stays
-/// ended however often the server polls it afterwards (as hyper may).
-struct Chunks(tokio::sync::mpsc::Receiver<Bytes>);
-
-impl futures_util::Stream for Chunks {
-    type Item = Result<Bytes, std::convert::Infallible>;
-
-    fn poll_next(mut self: std::pin::Pin<&mut Self>, cx: &mut std::task::Context<'_>) -> std::task::Poll<Option<Self::Item>> {
-        self.0.poll_recv(cx).map(|chunk| chunk.map(Ok))
-    }
+    // poll_recv keeps answering None once the writer has hung up, however often the
+    // server polls after the end (as hyper's compression layer does).
+    let mut rx = rx;
+    let chunks = futures_util::stream::poll_fn(move |cx| rx.poll_recv(cx).map(|c| c.map(Ok::<_, std::convert::Infallible>)));
+    Ok(([(header::CONTENT_TYPE, "application/json")], Body::from_stream(chunks)).into_response())
 }
 
 fn batch_item(i: usize, r: Result<Prediction, ApiError>, fields: Option<&[Field]>) -> BatchItem {
     match r {
-        Ok(p) => BatchItem {
-            status: 200,
-            body: match fields {
-                Some(f) => BatchBody::Fields(Box::new(p.select(f))),
-                None => BatchBody::Prediction(Box::new(p)),
-            },
-        },
+        Ok(p) => BatchItem { status: 200, body: p.answer(fields).into() },
         Err(e) => {
             if let ApiError::Internal(cause) = &e {
                 tracing::error!(%cause, item = i, "internal error in batch item");

@@ -6,10 +6,10 @@ use crate::api::dto::from_value;
 use crate::api::error::ApiError;
 use crate::api::extract::{JsonBody, ReadAccess};
 use crate::api::state::AppState;
-use crate::geometry::muscles::{is_active, moving_location};
+use crate::geometry::statics::active_points;
 use crate::geometry::{forward_kinematics, LegPosture, Workspace};
 use crate::input::FieldError;
-use crate::model::{Model, PointKind, SegmentLengths, Side};
+use crate::model::{Model, SegmentLengths, Side};
 use crate::tasks::request::ModelPosture;
 use axum::extract::State;
 use axum::Json;
@@ -94,19 +94,7 @@ pub fn leg_geometry(model: &Model, req: &LegGeometryRequest) -> Result<LegGeomet
             paths_m: m.muscles[mi]
                 .elements
                 .iter()
-                .map(|e| {
-                    e.path
-                        .iter()
-                        .filter(|p| is_active(&p.kind, &q))
-                        .map(|p| {
-                            let local = match &p.kind {
-                                PointKind::Fixed { location_m } | PointKind::Conditional { location_m, .. } => *location_m,
-                                PointKind::Moving { .. } => moving_location(m, &p.kind, &q),
-                            };
-                            point(&(ws.frames[p.body.0 as usize] * Point3::from(local)))
-                        })
-                        .collect()
-                })
+                .map(|e| active_points(m, &ws, e, &q).iter().map(|(_, p)| point(p)).collect())
                 .collect(),
         })
         .collect();

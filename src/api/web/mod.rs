@@ -107,8 +107,7 @@ pub fn new_request_id() -> HeaderValue {
     let mut b = [0u8; 16];
     // A failing OS random source leaves zeros: the id still answers, it is only not unique.
     let _ = getrandom::fill(&mut b);
-    let hex: String = b.iter().map(|x| format!("{x:02x}")).collect();
-    HeaderValue::from_str(&hex).expect("hex is a valid header value")
+    HeaderValue::from_str(&crate::util::hex(&b)).expect("hex is a valid header value")
 }
 
 /// Every response carries `x-request-id`: the request's own when it sent an acceptable
