@@ -73,11 +73,14 @@ fn newton_active_set<T>(a: &DMatrix<f64>, b: &DVector<f64>, lo: &[f64], hi: &[f6
     // Start at the unconstrained minimum-norm point's multipliers.
     let mut lambda = (&aat + DMatrix::identity(m, m) * (1e-13 * typical)).cholesky().map(|c| c.solve(b)).unwrap_or_else(|| DVector::zeros(m));
     let mut previous: Option<Vec<Held>> = None;
+    // The dual at lambda, carried over from the line search that accepted it.
+    let mut here = dual_value(a, b, lo, hi, &lambda);
     for step in 0..MAX_NEWTON {
-        let (d0, y, x) = dual_value(a, b, lo, hi, &lambda);
-        let grad = b - a * &x;
-        let held = held_of(&y);
-        if previous.as_ref() == Some(&held) || grad.amax() <= 1e-12 * scale {
+        let (d0, y, x) = &here;
+        let grad = b - a * x;
+        let held = held_of(y);
+        let offered = previous.as_ref() == Some(&held) || grad.amax() <= 1e-12 * scale;
+        if offered {
             if let Some(t) = certify(&held) {
                 return Ok((t, step));
             }
@@ -92,28 +95,31 @@ fn newton_active_set<T>(a: &DMatrix<f64>, b: &DVector<f64>, lo: &[f64], hi: &[f6
                 j.ger(1.0, &col, &col, 1.0);
             }
         }
-        previous = Some(held);
         let Some(dir) = j.cholesky().map(|c| c.solve(&grad)) else { return Err("the dual Newton system is singular".into()) };
         let slope = grad.dot(&dir);
         if !(slope > 0.0) {
             return Err("no ascent direction on the dual".into());
         }
         let mut t = 1.0;
-        let mut accepted = false;
+        let mut accepted = None;
         for _ in 0..50 {
             let trial = &lambda + &dir * t;
-            if dual_value(a, b, lo, hi, &trial).0 >= d0 + 1e-4 * t * slope {
-                lambda = trial;
-                accepted = true;
+            let value = dual_value(a, b, lo, hi, &trial);
+            if value.0 >= d0 + 1e-4 * t * slope {
+                accepted = Some((trial, value));
                 break;
             }
             t *= 0.5;
         }
-        if !accepted {
-            // At the optimum to rounding: the current active set is the iteration's last word.
-            let held = held_of(&y);
-            return certify(&held).map(|t| (t, step)).ok_or_else(|| "the dual Newton stalled on an active set that fails the KKT check".into());
-        }
+        let Some((trial, value)) = accepted else {
+            // At the optimum to rounding: the current active set is the iteration's last
+            // word (already refused above if it was offered there).
+            let answer = if offered { None } else { certify(&held) };
+            return answer.map(|t| (t, step)).ok_or_else(|| "the dual Newton stalled on an active set that fails the KKT check".into());
+        };
+        lambda = trial;
+        here = value;
+        previous = Some(held);
     }
     Err(format!("the dual Newton did not converge in {MAX_NEWTON} steps"))
 }

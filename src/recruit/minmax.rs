@@ -100,6 +100,27 @@ fn fast_min_norm(sc: &Scaled, beta: f64, ub: &[f64], settings: &RecruitSettings,
     polish_point(sc, ub, &model, &out, 2)
 }
 
+/// Stage 2 by the certified dual path (`dual.rs`), if on; its stage says whether it
+/// certified and, if not, why Clarabel solves the stage instead.
+fn dual_min_norm(sc: &Scaled, ub: &[f64], contact_guess: Option<&[f64]>, settings: &RecruitSettings, stages: &mut Vec<StageInfo>) -> Option<(Vec<f64>, Vec<f64>)> {
+    if !settings.dual_fast_path {
+        return None;
+    }
+    let start = std::time::Instant::now();
+    let answer = super::dual::min_norm(sc, ub, contact_guess);
+    let time_us = start.elapsed().as_micros() as u64;
+    match answer {
+        Ok(cert) => {
+            stages.push(StageInfo { name: "min-norm-dual".into(), status: "Certified".into(), iterations: cert.newton_steps, time_us });
+            Some((cert.activations, cert.contacts))
+        }
+        Err(why) => {
+            stages.push(StageInfo { name: "min-norm-dual".into(), status: format!("NotCertified: {why}; Clarabel solves the stage"), iterations: 0, time_us });
+            None
+        }
+    }
+}
+
 /// The level cap held in later stages.
 pub(crate) fn cap(level: f64, settings: &RecruitSettings) -> f64 {
     level.max(0.0) * (1.0 + settings.level_rel_tol) + settings.level_abs_tol
@@ -177,19 +198,9 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
     let beta = lp.x[n].max(0.0);
     let c = cap(beta, settings);
     let ub: Vec<f64> = sc.upper.iter().map(|&u| u.min(c)).collect();
-    if settings.dual_fast_path {
-        let start = std::time::Instant::now();
-        let answer = super::dual::min_norm(sc, &ub, model.contact_values(&lp).as_deref());
-        let time_us = start.elapsed().as_micros() as u64;
-        match answer {
-            Ok(cert) => {
-                stages.push(StageInfo { name: "min-norm-dual".into(), status: "Certified".into(), iterations: cert.newton_steps, time_us });
-                return Run { activations: Some(cert.activations), contacts: Some(cert.contacts), status: RecruitStatus::Solved, stages, levels: vec![beta], polished: true, fallback: None, level_groups: vec![] };
-            }
-            Err(why) => stages.push(StageInfo { name: "min-norm-dual".into(), status: format!("NotCertified: {why}; Clarabel solves the stage"), iterations: 0, time_us }),
-        }
-    }
-    if let Some((a, y)) = fast_min_norm(sc, beta, &ub, settings, &mut stages) {
+    let contact_guess = model.contact_values(&lp);
+    let fast = dual_min_norm(sc, &ub, contact_guess.as_deref(), settings, &mut stages).or_else(|| fast_min_norm(sc, beta, &ub, settings, &mut stages));
+    if let Some((a, y)) = fast {
         return Run { activations: Some(a), contacts: Some(y), status: RecruitStatus::Solved, stages, levels: vec![beta], polished: true, fallback: None, level_groups: vec![] };
     }
     let (model2, soc) = min_norm(sc, &ub, &[], settings, "min-norm-soc");
