@@ -247,10 +247,8 @@ pub fn work_run(
             Claim::Subject(subject_id) => {
                 let outcome = run_one(store, tuner, run_id, subject_id)?;
                 store.finish_run_subject(run_id, &outcome)?;
-                let run = store.get_run(run_id)?;
-                let total = run.subjects.iter().filter(|s| s.status != "held").count();
-                let pending = run.subjects.iter().filter(|s| s.status == "pending").count();
-                progress(total - pending, total, &outcome);
+                let (done, total) = store.run_progress(run_id)?;
+                progress(done, total, &outcome);
             }
             Claim::Wait => std::thread::sleep(WAIT_POLL),
             Claim::Done => return store.get_run(run_id),

@@ -352,6 +352,9 @@ pub trait Store: Send + Sync {
     fn join_or_create_run(&self) -> Result<RunRow, StoreError>;
     fn finish_run(&self, run_id: i64, status: &str) -> Result<(), StoreError>;
     fn get_run(&self, run_id: i64) -> Result<RunRow, StoreError>;
+    /// A run's (done, total) over the subjects it tunes (not the held ones): the
+    /// progress count, without reading every subject row.
+    fn run_progress(&self, run_id: i64) -> Result<(usize, usize), StoreError>;
     /// Marks runs left "running" by a process that died as "interrupted"; returns how
     /// many. Only for a store one process owns: on a shared store another replica may
     /// be working on the run.

@@ -848,6 +848,14 @@ impl Store for PostgresStore {
         Ok(())
     }
 
+    fn run_progress(&self, run_id: i64) -> Result<(usize, usize), StoreError> {
+        let row = self.conn()?.query_one(
+            "SELECT coalesce(sum(CASE WHEN status <> 'pending' THEN 1 ELSE 0 END), 0), count(*) FROM tuning_run_subjects WHERE run_id = $1 AND status <> 'held'",
+            &[&run_id],
+        )?;
+        Ok((row.get::<_, i64>(0) as usize, row.get::<_, i64>(1) as usize))
+    }
+
     fn get_run(&self, run_id: i64) -> Result<RunRow, StoreError> {
         let mut c = self.conn()?;
         let mut tx = snapshot(&mut c)?;

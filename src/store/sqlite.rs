@@ -824,6 +824,15 @@ impl Store for SqliteStore {
         Ok(())
     }
 
+    fn run_progress(&self, run_id: i64) -> Result<(usize, usize), StoreError> {
+        let (done, total): (i64, i64) = self.conn()?.query_row(
+            "SELECT coalesce(sum(CASE WHEN status <> 'pending' THEN 1 ELSE 0 END), 0), count(*) FROM tuning_run_subjects WHERE run_id = ?1 AND status <> 'held'",
+            params![run_id],
+            |r| Ok((r.get(0)?, r.get(1)?)),
+        )?;
+        Ok((done as usize, total as usize))
+    }
+
     fn get_run(&self, run_id: i64) -> Result<RunRow, StoreError> {
         let c = self.conn()?;
         let (status, created_at, finished_at) = c
