@@ -82,8 +82,7 @@ fn sweep(task: &'static str, seat: &'static str, seed: u64, n: usize) -> Tally {
             // A leg whose problem equals the other leg's reuses its answer (no stages of its own).
             let dual = ra.stages.iter().find(|s| s.name == "min-norm-dual");
             assert!(dual.is_some() || ra.stages.is_empty(), "{task} #{i}: no dual stage: {:?}", ra.stages);
-            if let Some(dual) = dual.filter(|d| d.status == "Certified") {
-                let _ = dual;
+            if dual.is_some_and(|d| d.status == "Certified") {
                 t.certified += 1;
                 assert_eq!(ra.stages.last().map(|s| s.name.as_str()), Some("min-norm-dual"), "a certified answer ends the solve");
             } else if let Some(dual) = dual {

@@ -193,7 +193,7 @@ fn concurrent_profile_writers_get_consecutive_versions_and_one_stale_insert(db: 
             })
         })
         .collect();
-    assert_eq!(handles.into_iter().filter(|_| true).map(|h| h.join().unwrap()).filter(|stored| *stored).count(), 1);
+    assert_eq!(handles.into_iter().map(|h| h.join().unwrap()).filter(|stored| *stored).count(), 1);
 }
 
 fn hold_on_current_data(s: &dyn Store, subject_id: i64, reason: &str) -> TuningHold {

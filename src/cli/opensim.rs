@@ -80,13 +80,6 @@ impl Table {
     }
 }
 
-fn side_name(side: Side) -> &'static str {
-    match side {
-        Side::Right => "right",
-        Side::Left => "left",
-    }
-}
-
 fn check_dt(dt: f64) -> Result<(), FieldError> {
     if !(dt.is_finite() && dt > 0.0) {
         return Err(FieldError::new("--dt", "must be a positive number of seconds"));
@@ -130,7 +123,7 @@ fn legs(ps: &[Prediction]) -> Result<Vec<Side>, FieldError> {
     let first = of(&ps[0]);
     for (i, p) in ps.iter().enumerate().skip(1) {
         if of(p) != first {
-            let names = |v: &[Side]| v.iter().map(|s| side_name(*s)).collect::<Vec<_>>().join(" and ");
+            let names = |v: &[Side]| v.iter().map(|s| s.name()).collect::<Vec<_>>().join(" and ");
             return Err(FieldError::new(format!("[{i}].muscles"), format!("solves the {} leg, the first prediction the {}: one file holds the same columns throughout", names(&of(p)), names(&first))));
         }
     }
@@ -159,7 +152,7 @@ pub fn muscle_tables(model: &Model, ps: &[Prediction], name: &str, dt: f64) -> R
                 .muscles
                 .iter()
                 .find(|m| &m.name == n && m.side == *side)
-                .ok_or_else(|| FieldError::new(format!("[{i}].muscles"), format!("has no {n} of the {} leg", side_name(*side))))?;
+                .ok_or_else(|| FieldError::new(format!("[{i}].muscles"), format!("has no {n} of the {} leg", side.name())))?;
             f.push(m.force_n);
             a.push(m.activation);
         }
@@ -182,8 +175,8 @@ pub fn posture_table(ps: &[Prediction], name: &str, dt: f64) -> Result<Table, Fi
                 Side::Right => p.model_posture_deg.right.as_ref(),
                 Side::Left => p.model_posture_deg.left.as_ref(),
             }
-            .ok_or_else(|| FieldError::new(format!("[{i}].model_posture_deg.{}", side_name(side)), "is missing"))?;
-            row.extend([q.hip_flexion, q.hip_adduction, q.hip_rotation, q.knee_angle, q.ankle_angle, q.subtalar_angle]);
+            .ok_or_else(|| FieldError::new(format!("[{i}].model_posture_deg.{}", side.name()), "is missing"))?;
+            row.extend(q.deg());
         }
         rows.push(row);
     }
