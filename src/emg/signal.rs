@@ -259,17 +259,7 @@ pub fn first_non_finite(x: &[f64]) -> Option<(usize, f64)> {
 /// Flat: fewer than [`FLAT_MIN_DISTINCT`] distinct values (zero variance is
 /// the one-value case). Stops as soon as enough distinct values are seen.
 pub fn is_flat(x: &[f64]) -> bool {
-    let mut seen: Vec<u64> = Vec::with_capacity(FLAT_MIN_DISTINCT);
-    for v in x {
-        let bits = if *v == 0.0 { 0 } else { v.to_bits() };
-        if !seen.contains(&bits) {
-            seen.push(bits);
-            if seen.len() >= FLAT_MIN_DISTINCT {
-                return false;
-            }
-        }
-    }
-    true
+    distinct_up_to(x, FLAT_MIN_DISTINCT) < FLAT_MIN_DISTINCT
 }
 
 /// Least number of samples at one rail that can count as clipping in a
