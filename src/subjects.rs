@@ -390,13 +390,16 @@ impl V<'_> {
     }
 }
 
+/// The study's subjects: subject01 to subject12 (Appendices C and D, Table 4-2).
+pub const STUDY_SUBJECTS: usize = 12;
+
 fn subject_number(id: &str) -> Option<u32> {
     let n = id.strip_prefix("subject")?;
     if n.len() != 2 {
         return None;
     }
     let k: u32 = n.parse().ok()?;
-    (1..=12).contains(&k).then_some(k)
+    (1..=STUDY_SUBJECTS as u32).contains(&k).then_some(k)
 }
 
 impl SubjectFile {
@@ -815,8 +818,8 @@ fn check_subject_keys<T>(v: &V<'_>, field: &str, m: &BTreeMap<String, T>) -> Res
             return Err(v.err(format!("{field}.{k}"), "not a subject id"));
         }
     }
-    if m.len() != 12 {
-        return Err(v.err(field, format!("{} subjects, expected 12", m.len())));
+    if m.len() != STUDY_SUBJECTS {
+        return Err(v.err(field, format!("{} subjects, expected {STUDY_SUBJECTS}", m.len())));
     }
     Ok(())
 }

@@ -63,6 +63,8 @@ pub const SEAT_FRICTION: (f64, f64) = (0.0, 2.0);
 pub const SEAT_POINT_FRACTION: (f64, f64) = (0.1, 1.0);
 /// Default seat contact point: mid-thigh.
 pub const DEFAULT_SEAT_POINT_FRACTION: f64 = 0.5;
+/// The seat's friction coefficient when `seat_friction` is not given: frictionless.
+pub const DEFAULT_SEAT_FRICTION: f64 = 0.0;
 
 // ---------------------------------------------------------------------------
 // Subject and strength
@@ -1021,7 +1023,7 @@ impl PredictionRequest {
             SeatModel::None => None,
             SeatModel::Thigh => Some(SeatContact {
                 femur_fraction: c.seat_point_fraction.unwrap_or(DEFAULT_SEAT_POINT_FRACTION),
-                friction: c.seat_friction.unwrap_or(0.0),
+                friction: c.seat_friction.unwrap_or(DEFAULT_SEAT_FRICTION),
             }),
         }
     }

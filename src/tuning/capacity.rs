@@ -47,6 +47,10 @@ impl KneeAction {
     }
 }
 
+/// The knee demand of a capacity solve, N m: min/max is positively homogeneous, so
+/// capacity = UNIT_DEMAND_NM / beta.
+pub const UNIT_DEMAND_NM: f64 = 1.0;
+
 /// Capacity (N m at activation 1) of the right leg at `knee_angle_deg` (OpenSim sign, negative in flexion),
 /// MVC posture otherwise, with `strengths` (Table A1 order, N).
 pub fn knee_capacity(model: &Model, ws: &mut Workspace, knee_angle_deg: f64, action: KneeAction, ankle: AnkleIn, strengths: &[f64]) -> Result<f64, String> {
@@ -56,7 +60,7 @@ pub fn knee_capacity(model: &Model, ws: &mut Workspace, knee_angle_deg: f64, act
     let g = muscle_geometry(model, ws, Side::Right, &q);
     let c = g.moment_arms.transpose();
     let mut d = DVector::zeros(N_COORD);
-    d[3] = action.sign();
+    d[3] = action.sign() * UNIT_DEMAND_NM;
     let others: Vec<usize> = match ankle {
         AnkleIn::Held => vec![0, 1, 2, 4, 5],
         AnkleIn::Muscles => vec![0, 1, 2],
@@ -73,7 +77,7 @@ pub fn knee_capacity(model: &Model, ws: &mut Workspace, knee_angle_deg: f64, act
     if !r.status.is_solved() || r.max_activation <= 0.0 {
         return Err(format!("knee {} capacity at {knee_angle_deg} deg: {}", action.name(), r.status));
     }
-    Ok(1.0 / r.max_activation)
+    Ok(UNIT_DEMAND_NM / r.max_activation)
 }
 
 /// Baseline (Table A1) strengths of the right leg.

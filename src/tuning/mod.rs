@@ -70,6 +70,8 @@ pub const GROUP_CHANNELS: [(Group, &[&str]); 4] = [
 
 /// A channel is at the min/max level when its activation >= beta * (1 - AT_LEVEL_REL_TOL).
 pub const AT_LEVEL_REL_TOL: f64 = 1e-4;
+/// The factor of a group that has no tuned channel: the baseline strength, unchanged.
+pub const FALLBACK_FACTOR: f64 = 1.0;
 
 /// A channel whose model activation is at most this fraction of its trial's level beta is idle
 /// in the trial (e.g. AdductorLongus in the knee flexion test, where the rig holds the hip; the
@@ -166,7 +168,7 @@ pub struct TuningResult {
 
 impl TuningResult {
     pub fn factor(&self, g: Group) -> f64 {
-        self.group_factors.iter().find(|f| f.group == g).map(|f| f.factor).unwrap_or(1.0)
+        self.group_factors.iter().find(|f| f.group == g).map(|f| f.factor).unwrap_or(FALLBACK_FACTOR)
     }
     pub fn channel(&self, ch: &str) -> Option<&ChannelResult> {
         self.channels.iter().find(|c| c.channel == ch)
@@ -354,8 +356,8 @@ pub fn tune(base: &Model, input: &TuningInput) -> Result<TuningResult, FieldErro
     for (g, chs) in GROUP_CHANNELS {
         let used: Vec<&ChannelResult> = channels.iter().filter(|c| c.used && chs.contains(&c.channel)).collect();
         if used.is_empty() {
-            warnings.push(format!("{}: no channel tuned (needs {}); factor falls back to 1.0", g.name(), chs.join(", ")));
-            group_factors.push(GroupFactor { group: g, factor: 1.0, channels: Vec::new() });
+            warnings.push(format!("{}: no channel tuned (needs {}); factor falls back to {FALLBACK_FACTOR:.1}", g.name(), chs.join(", ")));
+            group_factors.push(GroupFactor { group: g, factor: FALLBACK_FACTOR, channels: Vec::new() });
         } else {
             let factor = used.iter().map(|c| c.ratio).sum::<f64>() / used.len() as f64;
             group_factors.push(GroupFactor { group: g, factor, channels: used.iter().map(|c| c.channel).collect() });

@@ -5,9 +5,11 @@
 //! progress goes to stderr. Deterministic: no times or dates in the files.
 
 use crate::tasks::request::SeatModel;
-use super::capacity::{baseline_strengths, knee_capacity, AnkleIn, KneeAction};
-use super::mvc::{BeltPositions, DEFAULT_BELT_FRACTION};
-use super::{parse_input, tune, TuningResult, AT_LEVEL_REL_TOL, GROUP_CHANNELS, IDLE_REL, TUNING_CHANNELS};
+use super::capacity::{baseline_strengths, knee_capacity, AnkleIn, KneeAction, UNIT_DEMAND_NM};
+use super::mvc::{BeltPositions, DEFAULT_BELT_FRACTION, MVC_POSTURE_DEG};
+use crate::subjects::STUDY_SUBJECTS;
+use crate::tasks::conventions::SEATBACK_DEG;
+use super::{parse_input, tune, TuningResult, AT_LEVEL_REL_TOL, FALLBACK_FACTOR, GROUP_CHANNELS, IDLE_REL, TUNING_CHANNELS};
 use crate::geometry::Workspace;
 use crate::model::{Group, Model};
 use crate::subjects::{self, EmgChannel, SubjectFile};
@@ -109,14 +111,14 @@ fn tune_file(model: &Model, path: &Path, belts: BeltPositions, seat: SeatModel) 
     tune(model, &input).map_err(|e| ReportError::Subject { path: path.into(), reason: e.to_string() })
 }
 
-/// Tune the 12 subjects of `subjects_dir` (subject01.json .. subject12.json) and write the report into `out_dir`.
+/// Tune the study's subjects of `subjects_dir` (subject01.json .. subject12.json) and write the report into `out_dir`.
 pub fn write(model: &Model, subjects_dir: &Path, out_dir: &Path) -> Result<ReportSummary, ReportError> {
     std::fs::create_dir_all(out_dir).map_err(io(out_dir))?;
     let mut subjects = Vec::new();
-    for n in 1..=12 {
+    for n in 1..=STUDY_SUBJECTS {
         let id = format!("subject{n:02}");
         let path = subjects_dir.join(format!("{id}.json"));
-        eprintln!("tuning report: {id} ({n}/12)");
+        eprintln!("tuning report: {id} ({n}/{STUDY_SUBJECTS})");
         let study = subjects::load(&path).map_err(|e| ReportError::Subject { path: path.clone(), reason: e.to_string() })?;
         let result = tune_file(model, &path, BeltPositions::default(), SeatModel::Thigh)?;
         let mut sensitivity = Vec::new();
@@ -256,7 +258,7 @@ fn plot_capacity(cap: &[CapacityRow], implied: (f64, usize, f64, usize), path: &
     root.fill(&WHITE).map_err(|e| pe(e.to_string()))?;
     let ymax = cap.iter().map(|c| c.extension_ankle_held.max(c.extension_mvc)).fold(implied.0.max(implied.2), f64::max) * 1.15;
     let mut chart = ChartBuilder::on(&root)
-        .caption("Knee moment capacity at activation 1 (Table A1 strengths)", ("sans-serif", 20))
+        .caption("Knee moment capacity at full activation (Table A1 strengths)", ("sans-serif", 20))
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(55)
@@ -302,7 +304,7 @@ fn plot_sensitivity(subjects: &[SubjectTuning], path: &Path) -> Result<(), Repor
         .y_label_area_size(55)
         .build_cartesian_2d(0.78f64..1.02f64, 0f64..ymax)
         .map_err(|e| pe(e.to_string()))?;
-    chart.configure_mesh().x_desc("belt position, fraction of segment from the proximal joint").y_desc("mean factor over 12 subjects").draw().map_err(|e| pe(e.to_string()))?;
+    chart.configure_mesh().x_desc("belt position, fraction of segment from the proximal joint").y_desc(format!("mean factor over {} subjects", subjects.len())).draw().map_err(|e| pe(e.to_string()))?;
     for (i, (g, v)) in means.iter().enumerate() {
         let c = colour(i);
         let pts: Vec<(f64, f64)> = BELT_SENSITIVITY.iter().copied().zip(v.iter().copied()).collect();
@@ -387,7 +389,7 @@ fn hip_abduction_sentence(subjects: &[SubjectTuning]) -> String {
     } else {
         format!("idle: {} (subjects whose test has the part's channel), so the strength-weighted GMED and GMAX activations sit below beta", idle.join(", "))
     };
-    format!("in gait2392 at 90 deg hip flexion the hip abduction test needs high levels (beta up to {top:.2} over the {} subjects tested; {parts})", tested.len())
+    format!("in gait2392 at {} deg hip flexion the hip abduction test needs high levels (beta up to {top:.2} over the {} subjects tested; {parts})", MVC_POSTURE_DEG[0], tested.len())
 }
 
 /// The first subject whose Appendix D gives BFLH and BFSH the same model value from two
@@ -409,7 +411,10 @@ fn markdown(r: &ReportSummary) -> String {
     let _ = writeln!(m, "# Strength tuning: legforce (gait2392) against the study (AnyBody)\n");
     let _ = writeln!(m, "Written by `legforce::tuning::report::write`. Each subject is tuned as in the study's section 4.3: every Appendix D channel's maximum-EMG trial simulated on the model scaled to the subject (segments of Table 3-4, mass of Table 3-1) with the BASELINE strengths of Table A1 and min/max recruitment; ratio = model activation / measured activation; group factors are Table 4-1's averages of the ratios (knee flexors BFLH, BFSH; knee extensors RF, VL, VM; hip abductors GMED, GMAX; hip adductors AL). Nothing here is fitted to Table 4-2.\n");
     let _ = writeln!(m, "## Conventions\n");
-    let _ = writeln!(m, "- MVC tests (section 3.2.3): seated, torso on the 100 deg seatback (pelvis_tilt +10 deg), torso-thigh 90 deg (hip_flexion 90, so the thigh points about 10 deg above horizontal), knee 90 deg (knee_angle -90), no splay (hip_adduction 0), hip_rotation 0; ankle neutral (ankle_angle 0; the study does not give it), subtalar 0. Gravity on.");
+    let [hip_flexion, hip_adduction, hip_rotation, knee_angle, ankle_angle, subtalar_angle] = MVC_POSTURE_DEG;
+    // The seatback tilts the pelvis back by its excess over upright; the thigh rises by that plus the hip flexion beyond a right angle.
+    let tilt = SEATBACK_DEG - 90.0;
+    let _ = writeln!(m, "- MVC tests (section 3.2.3): seated, torso on the {SEATBACK_DEG} deg seatback (pelvis_tilt {tilt:+} deg), torso-thigh {hip_flexion} deg (hip_flexion {hip_flexion}, so the thigh points about {} deg above horizontal), knee {} deg (knee_angle {knee_angle}), no splay (hip_adduction {hip_adduction}), hip_rotation {hip_rotation}; ankle neutral (ankle_angle {ankle_angle}; the study does not give it), subtalar {subtalar_angle}. Gravity on.", tilt + hip_flexion - 90.0, -knee_angle);
     let _ = writeln!(m, "- Belt force = Table 3-5 peak force, opposing the subject: knee extension -X and flexion +X on the tibia; hip extension +Y and flexion -Y on the femur; hip adduction +Z (outward) and abduction -Z (inward) on the femur. Belts at {DEFAULT_BELT_FRACTION} of the segment's joint-to-joint line from the proximal joint (tibia: knee to ankle centre; femur: hip to knee centre).");
     let _ = writeln!(m, "- Supports (free generalized reactions of the rig): knee tests hip_flexion, hip_adduction, hip_rotation; hip flexion/extension hip_adduction, hip_rotation; hip ab/adduction hip_flexion, hip_rotation. Knee, ankle and subtalar are the muscles'.");
     let _ = writeln!(m, "- Braking trials named by Appendix D (\"knee 90 Max. (one-foot)\", \"(braking)\") use the prediction conventions (`tasks::request::parse` of a one-foot braking request from the subject's Appendix C condition; default supports hip_adduction, hip_rotation).");
@@ -434,7 +439,7 @@ fn markdown(r: &ReportSummary) -> String {
         let _ = writeln!(m, "| {} | {:.3} | {:.3} | {:.3} | {:.2} |", g.name(), rr, ours, theirs, ours / theirs);
     }
     let _ = writeln!(m, "\n![factors vs Table 4-2](factors_vs_table_4_2.svg)\n");
-    let _ = writeln!(m, "The mean knee factors are larger than the study's because gait2392's knee muscles have less moment capacity per unit activation than AnyBody's leg (see *Knee capacity* below): the same subject force needs a higher activation, so the ratio is higher. The ranking of subjects (the correlation) is what the tuning transfers. The hip groups follow Table 4-2 less closely: {}, and hip channels whose trial is a knee test or a braking trial can be idle (listed under Warnings; a group left without channels is 1.0). The hip capacities are not analysed here.\n", hip_abduction_sentence(&r.subjects));
+    let _ = writeln!(m, "The mean knee factors are larger than the study's because gait2392's knee muscles have less moment capacity per unit activation than AnyBody's leg (see *Knee capacity* below): the same subject force needs a higher activation, so the ratio is higher. The ranking of subjects (the correlation) is what the tuning transfers. The hip groups follow Table 4-2 less closely: {}, and hip channels whose trial is a knee test or a braking trial can be idle (listed under Warnings; a group left without channels is {FALLBACK_FACTOR:.1}). The hip capacities are not analysed here.\n", hip_abduction_sentence(&r.subjects));
     let _ = writeln!(m, "| subject | knee_flexors | Table 4-2 | knee_extensors | Table 4-2 | hip_abductors | Table 4-2 | hip_adductors | Table 4-2 |");
     let _ = writeln!(m, "|---|---|---|---|---|---|---|---|---|");
     for s in &r.subjects {
@@ -499,18 +504,19 @@ fn markdown(r: &ReportSummary) -> String {
     let _ = writeln!(m, "![belt sensitivity](belt_sensitivity.svg)\n");
 
     let _ = writeln!(m, "## Knee capacity\n");
-    let _ = writeln!(m, "The largest knee moment the unscaled gait2392 leg's muscles hold at activation 1 with Table A1 strengths: min/max with a 1 N m demand on knee_angle alone, capacity = 1/beta; posture as the MVC tests except the knee; the hip coordinates held by supports. *MVC*: ankle and subtalar are the muscles' with zero demand, as in the tuning's MVC tests (gastrocnemius's ankle moment must then be balanced); *ankle held*: they are supported too (the pure knee capacity).\n");
+    let _ = writeln!(m, "The largest knee moment the unscaled gait2392 leg's muscles hold at full activation with Table A1 strengths: min/max with a {UNIT_DEMAND_NM} N m demand on knee_angle alone, capacity = {UNIT_DEMAND_NM}/beta; posture as the MVC tests except the knee; the hip coordinates held by supports. *MVC*: ankle and subtalar are the muscles' with zero demand, as in the tuning's MVC tests (gastrocnemius's ankle moment must then be balanced); *ankle held*: they are supported too (the pure knee capacity).\n");
     let _ = writeln!(m, "| knee_angle (deg) | extension, MVC (N m) | flexion, MVC (N m) | extension, ankle held (N m) | flexion, ankle held (N m) |");
     let _ = writeln!(m, "|---|---|---|---|---|");
     for c in &r.capacity {
         let _ = writeln!(m, "| {:.0} | {:.1} | {:.1} | {:.1} | {:.1} |", c.knee_angle_deg, c.extension_mvc, c.flexion_mvc, c.extension_ankle_held, c.flexion_ankle_held);
     }
-    let nan = CapacityRow { knee_angle_deg: -90.0, extension_ankle_held: f64::NAN, flexion_ankle_held: f64::NAN, extension_mvc: f64::NAN, flexion_mvc: f64::NAN };
-    let at90 = r.capacity.iter().find(|c| c.knee_angle_deg == -90.0).copied().unwrap_or(nan);
+    let mvc_knee = MVC_POSTURE_DEG[3];
+    let nan = CapacityRow { knee_angle_deg: mvc_knee, extension_ankle_held: f64::NAN, flexion_ankle_held: f64::NAN, extension_mvc: f64::NAN, flexion_mvc: f64::NAN };
+    let at90 = r.capacity.iter().find(|c| c.knee_angle_deg == mvc_knee).copied().unwrap_or(nan);
     let (ie, ne, iflex, nf) = r.implied_capacity;
     let (oe, of) = (ours_implied(&r.subjects, "knee_extension"), ours_implied(&r.subjects, "knee_flexion"));
-    let _ = writeln!(m, "\nAt knee 90 deg, unscaled leg: **{:.0} N m extension, {:.0} N m flexion** under the MVC conditions ({:.0} and {:.0} N m with the ankle held).\n", at90.extension_mvc, at90.flexion_mvc, at90.extension_ankle_held, at90.flexion_ankle_held);
-    let _ = writeln!(m, "Like for like with the study: the knee moment each subject's MVC force demands (our belt geometry on the subject-scaled leg, gravity included) per unit of model activation. For AnyBody that activation is Appendix D's model value for RF where RF's trial is knee extension ({ne} subjects) and for BFLH in knee flexion ({nf} subjects); for gait2392 it is our trial's level beta (all 12 subjects).\n");
+    let _ = writeln!(m, "\nAt knee {} deg, unscaled leg: **{:.0} N m extension, {:.0} N m flexion** under the MVC conditions ({:.0} and {:.0} N m with the ankle held).\n", -mvc_knee, at90.extension_mvc, at90.flexion_mvc, at90.extension_ankle_held, at90.flexion_ankle_held);
+    let _ = writeln!(m, "Like for like with the study: the knee moment each subject's MVC force demands (our belt geometry on the subject-scaled leg, gravity included) per unit of model activation. For AnyBody that activation is Appendix D's model value for RF where RF's trial is knee extension ({ne} subjects) and for BFLH in knee flexion ({nf} subjects); for gait2392 it is our trial's level beta (all {n} subjects).\n");
     let _ = writeln!(m, "| | extension (N m) | flexion (N m) |");
     let _ = writeln!(m, "|---|---|---|");
     let _ = writeln!(m, "| AnyBody leg, implied by Table 3-5 and Appendix D | {ie:.0} | {iflex:.0} |");

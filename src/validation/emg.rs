@@ -117,15 +117,19 @@ fn cyclic_shuffle(n: usize, seed: u64) -> Vec<usize> {
 /// Resamples of the trials for the bootstrap intervals, and their seed.
 const BOOTSTRAP: usize = 2000;
 const BOOTSTRAP_SEED: u64 = 1515;
+/// Coverage of the bootstrap intervals.
+const INTERVAL: f64 = 0.95;
+/// The points of a distribution the joint-reaction table shows: minimum, quartiles, maximum.
+const QUARTILES: [f64; 5] = [0.0, 0.25, 0.5, 0.75, 1.0];
 
 fn run_all(model: &Model, subjects_dir: &Path, progress: &mut dyn FnMut(&str)) -> Result<(Vec<Trial>, usize, Vec<usize>), String> {
-    let subjects: Vec<Value> = (1..=12).map(|i| read_json(&subjects_dir.join(format!("subject{i:02}.json")))).collect::<Result<_, _>>()?;
+    let subjects: Vec<Value> = (1..=crate::subjects::STUDY_SUBJECTS).map(|i| read_json(&subjects_dir.join(format!("subject{i:02}.json")))).collect::<Result<_, _>>()?;
     let donor = cyclic_shuffle(subjects.len(), SHUFFLE_SEED);
     let mut clamped = 0;
     let mut trials = vec![];
     for (i, subject) in subjects.iter().enumerate() {
         let id = subject["id"].as_str().unwrap_or("?").to_string();
-        progress(&format!("EMG-informed recruitment, 144 trials: {id}"));
+        progress(&format!("EMG-informed recruitment, Appendix C trials: {id}"));
         let conditions = subject["conditions"].as_array().ok_or("conditions")?;
         let factors = &subject["study"]["strength_factors"];
         for (k, c) in conditions.iter().enumerate() {
@@ -167,7 +171,7 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
 fn distribution(values: impl Iterator<Item = f64>) -> [f64; 5] {
     let mut v: Vec<f64> = values.collect();
     v.sort_by(f64::total_cmp);
-    [quantile(&v, 0.0), quantile(&v, 0.25), quantile(&v, 0.5), quantile(&v, 0.75), quantile(&v, 1.0)]
+    QUARTILES.map(|q| quantile(&v, q))
 }
 
 fn r2(x: f64) -> String {
@@ -205,7 +209,7 @@ pub fn section(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dy
     let mut md = String::new();
     writeln!(md, "## 3b. EMG-informed recruitment: held-out channels and controls\n").unwrap();
     let names: Vec<String> = donor.iter().enumerate().map(|(i, d)| format!("{:02} takes {:02}'s", i + 1, d + 1)).collect();
-    writeln!(md, "The {} trials of section 3 (seat under the thigh, `minmax`, Table 4-2 factors), each solved four ways: without EMG; with its own measured EMG and `\"emg_use\": \"antagonist_lower_bounds\"` (only the channels whose muscles oppose the leg's demand become lower bounds, docs/recruitment.md); with the EMG of the subject's next trial in Appendix C's order (the last trial takes the first's); and with the same test's EMG of another subject (a cyclic shuffle of the subjects, seed {SHUFFLE_SEED}: subject {}). Every run is scored on the held-out pairs only: the trial's channels that were not bounds (the rule reads the moment arms and the demand, not the EMG, so all three EMG runs bound the same channels). Right leg; {clamped} measured value(s) below 0 (baseline noise) entered as 0. Data: [emg_held_out.csv](emg_held_out.csv); plot: [emg_held_out.svg](emg_held_out.svg).\n", trials.len(), names.join(", ")).unwrap();
+    writeln!(md, "The {} trials of section 3 (seat under the thigh, `minmax`, Table 4-2 factors), each solved four ways: without EMG; with its own measured EMG and `\"emg_use\": \"antagonist_lower_bounds\"` (only the channels whose muscles oppose the leg's demand become lower bounds, docs/recruitment.md); with the EMG of the subject's next trial in Appendix C's order (the last trial takes the first's); and with the same test's EMG of another subject (a cyclic shuffle of the subjects, seed {SHUFFLE_SEED}: subject {}). Every run is scored on the held-out pairs only: the trial's channels that were not bounds (the rule reads the moment arms and the demand, not the EMG, so all three EMG runs bound the same channels). Right leg; {clamped} measured value(s) below zero (baseline noise) entered as zero. Data: [emg_held_out.csv](emg_held_out.csv); plot: [emg_held_out.svg](emg_held_out.svg).\n", trials.len(), names.join(", ")).unwrap();
 
     // Which channels the rule binds, and what the bounds cost.
     let bound_count = |j: usize| trials.iter().filter(|t| t.runs[OWN].applied[j]).count();
@@ -243,7 +247,7 @@ pub fn section(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dy
     // A percentile bootstrap over trials (the held-out pairs go with their trial).
     let intervals = bootstrap_differences(&trials, &scored);
     let describe = |(lo, hi): (f64, f64)| format!("[{lo:+.3}, {hi:+.3}]");
-    writeln!(md, "Own EMG minus each other run, mean held-out correlation over the same channels, 95% bootstrap interval ({BOOTSTRAP} resamples of the {} trials, seed {BOOTSTRAP_SEED}): {} against no EMG, {} against the other trial's EMG, {} against the other subject's.\n", trials.len(), describe(intervals[0]), describe(intervals[2]), describe(intervals[3])).unwrap();
+    writeln!(md, "Own EMG minus each other run, mean held-out correlation over the same channels, {:.0}% bootstrap interval ({BOOTSTRAP} resamples of the {} trials, seed {BOOTSTRAP_SEED}): {} against no EMG, {} against the other trial's EMG, {} against the other subject's.\n", 100.0 * INTERVAL, trials.len(), describe(intervals[0]), describe(intervals[2]), describe(intervals[3])).unwrap();
     let above = |r: usize| intervals[r].0 > 0.0;
     let verdict = match (above(0), above(2) && above(3)) {
         (true, true) => "The own-EMG bounds improve the held-out channels beyond sampling noise, and beyond both controls: the trial's measured antagonist activity carries information about the other muscles.",
@@ -255,7 +259,7 @@ pub fn section(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dy
 
     // What it does to the loads the FE stage sees.
     writeln!(md, "Joint reaction magnitudes, right leg, N, over the {} trials (minimum, quartiles, maximum), and the per-trial ratio to the run without EMG (median, range):\n", trials.len()).unwrap();
-    writeln!(md, "| joint | run | min | 25% | median | 75% | max | ratio to no EMG: median | min | max |\n|---|---|---|---|---|---|---|---|---|---|").unwrap();
+    writeln!(md, "| joint | run | min | {:.0}% | median | {:.0}% | max | ratio to no EMG: median | min | max |\n|---|---|---|---|---|---|---|---|---|---|", 100.0 * QUARTILES[1], 100.0 * QUARTILES[3]).unwrap();
     for (joint, get) in [("knee", (|s: &Solved| s.knee_n) as fn(&Solved) -> f64), ("hip", |s: &Solved| s.hip_n)] {
         for (r, name) in RUNS.iter().enumerate() {
             let d = distribution(trials.iter().map(|t| get(&t.runs[r])));
@@ -293,7 +297,7 @@ pub fn section(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dy
     let cats: Vec<String> = channels::CHANNELS.iter().enumerate().map(|(j, c)| format!("{c} (n={})", held_out[j])).collect();
     grouped_bars(
         &out.join("emg_held_out.svg"),
-        "Held-out channels, 144 trials: own-EMG antagonist bounds against three controls",
+        &format!("Held-out channels, {} trials: own-EMG antagonist bounds against three controls", trials.len()),
         &[
             Bars { y_label: "correlation, predicted vs measured", y: (-1.0, 1.0), categories: &cats, series: series(&corr) },
             Bars { y_label: "RMS, activation", y: (0.0, (rms.iter().flatten().filter(|x| x.is_finite()).fold(0.0f64, |a, &b| a.max(b)) * 10.0).ceil() / 10.0), categories: &cats, series: series(&rms) },
@@ -302,7 +306,7 @@ pub fn section(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dy
     Ok(md)
 }
 
-/// Per other run r: the 2.5 % and 97.5 % points of (mean held-out correlation of own
+/// Per other run r: the central [`INTERVAL`] (the 2.5 % and 97.5 % points) of (mean held-out correlation of own
 /// EMG minus that of run r) over bootstrap resamples of the trials; a channel enters a
 /// resample's mean when both runs' correlations are defined in it. Index OWN is unused.
 fn bootstrap_differences(trials: &[Trial], scored: &[usize]) -> Vec<(f64, f64)> {
@@ -325,7 +329,8 @@ fn bootstrap_differences(trials: &[Trial], scored: &[usize]) -> Vec<(f64, f64)> 
                 return (f64::NAN, f64::NAN);
             }
             d.sort_by(f64::total_cmp);
-            (quantile(&d, 0.025), quantile(&d, 0.975))
+            let tail = (1.0 - INTERVAL) / 2.0;
+            (quantile(&d, tail), quantile(&d, 1.0 - tail))
         })
         .collect()
 }

@@ -25,6 +25,27 @@ pub const REPORT_GROUPS: [(&str, &[&str]); 5] = [
 
 /// A muscle counts as active in the antagonist sentence from this force on, N.
 const ACTIVE_N: f64 = 0.5;
+/// How far from the study a group's force may be and still count as reproduced
+/// (fraction of the study's force, either way).
+const RATIO_BAND: f64 = 0.4;
+/// Activation 1: the muscle's full strength.
+const FULL_ACTIVATION: f64 = 1.0;
+/// The effort of Appendix C's submaximal ("half") trials, percent of maximum.
+const HALF_LEVEL_PERCENT: u32 = 50;
+/// The seatback angles (deg beyond the documented one) the demand table tries.
+const SEATBACK_TRIES_DEG: [f64; 2] = [4.0, 8.0];
+/// The medial shift of the foot centre the demand table tries, m (calcn z, negative is medial).
+const MEDIAL_SHIFT_M: f64 = 0.02;
+
+/// The knee angle a Table 4-3 condition is named by ("one_foot_braking_max_120" -> "120").
+fn knee_of(condition: &str) -> &str {
+    condition.rsplit('_').next().unwrap_or(condition)
+}
+
+/// A Table 4-3 condition for prose ("one_foot_braking_max_120" -> "one foot braking 120").
+fn prose_name(condition: &str) -> String {
+    condition.replace("_max_", " ").replace('_', " ")
+}
 /// Total muscle mass of both legs the study's FE model carries, kg (chapter 2, section 2.2 text).
 const STUDY_MUSCLE_MASS_KG: f64 = 17.75;
 
@@ -81,9 +102,9 @@ fn fmt_num(x: f64) -> String {
 fn ratio(ours: f64, study: f64) -> String {
     if study.abs() < 1e-9 {
         if ours.abs() < 0.5 {
-            "0 = 0".into()
+            "both zero".into()
         } else {
-            "(study 0)".into()
+            "(study zero)".into()
         }
     } else {
         format!("{:.2}", ours / study)
@@ -151,11 +172,13 @@ pub fn write(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dyn 
         let study_pf: f64 = pf.iter().map(|n| f(&t44[n]["forces_N"][c])).sum();
         let study_ke: f64 = ke.iter().map(|n| f(&t44[n]["forces_N"][c])).sum();
         let (rp, rk) = (group_sum(r, pf) / study_pf, group_sum(r, ke) / study_ke);
-        let ke_rule = if c.ends_with("120") { "(not required at 120)" } else if (rk - 1.0).abs() <= 0.4 { "within +-40%" } else { "OUTSIDE +-40%" };
-        writeln!(md, "- {c}: plantarflexors {rp:.2}x the study ({}), knee extensors {rk:.2}x {ke_rule}", if (rp - 1.0).abs() <= 0.4 { "within +-40%" } else { "OUTSIDE +-40%" }).unwrap();
+        let band = |x: f64| format!("{} +-{:.0}%", if (x - 1.0).abs() <= RATIO_BAND { "within" } else { "OUTSIDE" }, 100.0 * RATIO_BAND);
+        // The knee extensors are only required where the knee is bent beyond the first condition.
+        let ke_rule = if knee_of(c) == knee_of(CONDITIONS[0]) { format!("(not required at {})", knee_of(c)) } else { band(rk) };
+        writeln!(md, "- {c}: plantarflexors {rp:.2}x the study ({}), knee extensors {rk:.2}x {ke_rule}", band(rp)).unwrap();
     }
     let rising = |name: &str| (0..2).all(|k| force(&minmax[k + 1], "right", name) > force(&minmax[k], "right", name)) && (3..5).all(|k| force(&minmax[k + 1], "right", name) > force(&minmax[k], "right", name));
-    writeln!(md, "- Soleus rises as the knee closes from 120 to 90 degrees: {}; vastus lateralis: {}.", rising("Soleus"), rising("VastusLateralis")).unwrap();
+    writeln!(md, "- Soleus rises as the knee closes from {} to {} degrees: {}; vastus lateralis: {}.", knee_of(CONDITIONS[0]), knee_of(CONDITIONS[2]), rising("Soleus"), rising("VastusLateralis")).unwrap();
     let per_leg = |r: &Value| group_sum(r, pf) + group_sum(r, ke);
     writeln!(md, "- One-foot braking per leg exceeds two-foot bracing (plantarflexors + knee extensors): {}.", (0..3).all(|k| per_leg(&minmax[k]) > per_leg(&minmax[k + 3]))).unwrap();
     let idle: Vec<String> = REPORT_GROUPS[4].1.iter().map(|n| format!("{n} {}", minmax.iter().map(|r| format!("{:.0}", force(r, "right", n))).collect::<Vec<_>>().join("/"))).collect();
@@ -193,7 +216,7 @@ pub fn write(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dyn 
     };
     let (path, fibre, tendon) = (total(crate::tasks::MassBasis::Path), total(crate::tasks::MassBasis::Fibre), total(crate::tasks::MassBasis::PathMinusTendon));
     writeln!(md, "## 4. Muscle mass\n").unwrap();
-    writeln!(md, "Both legs at the standing posture (all coordinates 0), {} kg/m^3 x PCSA x cos(pennation) x length (Table A1 PCSA and pennation), for the three lengths `legforce export-fe --mass-basis` offers, against the study's {STUDY_MUSCLE_MASS_KG} kg (chapter 2: \"multiplying the cross-sectional area and density of the muscle by its length\", without saying which length):\n", crate::tasks::MUSCLE_DENSITY_KG_M3).unwrap();
+    writeln!(md, "Both legs at the standing posture (every coordinate at zero), {} kg/m³ x PCSA x cos(pennation) x length (Table A1 PCSA and pennation), for the three lengths `legforce export-fe --mass-basis` offers, against the study's {STUDY_MUSCLE_MASS_KG} kg (chapter 2: \"multiplying the cross-sectional area and density of the muscle by its length\", without saying which length):\n", crate::tasks::MUSCLE_DENSITY_KG_M3).unwrap();
     writeln!(md, "| basis | length | total, both legs |\n|---|---|---|").unwrap();
     writeln!(md, "| `path` (default) | muscle-tendon path length at the posture, origin to insertion, tendon included | {path:.2} kg |").unwrap();
     writeln!(md, "| `fibre` | gait2392's optimal fibre length | {fibre:.2} kg |").unwrap();
@@ -243,7 +266,7 @@ fn seat_section(model: &Model, average: &Value, factors: &Value, t44: &Value, co
         no_seat.push(predict_value(model, &without_seat(condition_request(average, &cond(name)?, factors, "minmax"))).map_err(|e| format!("{name}: {e}"))?);
     }
     writeln!(md, "## 1b. The seat under the thigh\n").unwrap();
-    writeln!(md, "The subjects sat on a horizontal seat (section 3.2.3; a force platform under it measured the reaction at the buttock and back). The default `\"seat\": \"thigh\"` models it as a push-only vertical force under each thigh (at mid-thigh, half-way from the hip centre to the knee centre, `seat_point_fraction` {}; frictionless, `seat_friction` 0), solved with the muscles in the same min/max problem. `\"seat\": \"none\"` is the literal variant: only the muscles hold the thigh up. The tables above use the default. Per condition (`minmax`, right leg): the largest activation with and without the seat and the study's (its Table 4-4 forces over the same strengths), the seat's normal force, the muscle moments the demand asks for (N m, OpenSim signs), and the muscles at the min/max level:\n", crate::tasks::request::DEFAULT_SEAT_POINT_FRACTION).unwrap();
+    writeln!(md, "The subjects sat on a horizontal seat (section 3.2.3; a force platform under it measured the reaction at the buttock and back). The default `\"seat\": \"thigh\"` models it as a push-only vertical force under each thigh (at mid-thigh, half-way from the hip centre to the knee centre, `seat_point_fraction` {}; frictionless, `seat_friction` {}), solved with the muscles in the same min/max problem. `\"seat\": \"none\"` is the literal variant: only the muscles hold the thigh up. The tables above use the default. Per condition (`minmax`, right leg): the largest activation with and without the seat and the study's (its Table 4-4 forces over the same strengths), the seat's normal force, the muscle moments the demand asks for (N m, OpenSim signs), and the muscles at the min/max level:\n", crate::tasks::request::DEFAULT_SEAT_POINT_FRACTION, crate::tasks::request::DEFAULT_SEAT_FRICTION).unwrap();
     writeln!(md, "| condition | largest activation: seat / none / study | seat normal (N) | muscle moments hip_flexion, knee, ankle, subtalar: seat | the same, no seat | at the level, seat | at the level, no seat |\n|---|---|---|---|---|---|---|").unwrap();
     let moments = |r: &Value| {
         let jm = &r["joint_moments_Nm"]["right"];
@@ -254,13 +277,13 @@ fn seat_section(model: &Model, average: &Value, factors: &Value, t44: &Value, co
     }
     let (rs, rmss, tots) = table_4_4_agreement(model, with_seat, t44);
     let (rn, rmsn, totn) = table_4_4_agreement(model, &no_seat, t44);
-    writeln!(md, "\nAgainst Table 4-4 over its 35 muscles x 6 conditions: with the seat r = {rs:.2}, RMS {rmss:.0} N, total force {tots:.2}x the study's; without it r = {rn:.2}, RMS {rmsn:.0} N, total force {totn:.2}x.\n").unwrap();
+    writeln!(md, "\nAgainst Table 4-4 over its {} muscles x {} conditions: with the seat r = {rs:.2}, RMS {rmss:.0} N, total force {tots:.2}x the study's; without it r = {rn:.2}, RMS {rmsn:.0} N, total force {totn:.2}x.\n", model.muscle_names.len(), with_seat.len()).unwrap();
     let hip = ["Iliopsoas", "RectusFemoris", "TensorFasciaeLatae", "GluteusMedius1", "GluteusMedius2", "GluteusMedius3"];
     let c0 = CONDITIONS[0];
     let cells: Vec<String> = hip.iter().map(|n| format!("{n} {:.0} / {:.0} / {:.0}", force(&with_seat[0], "right", n), force(&no_seat[0], "right", n), f(&t44[*n]["forces_N"][c0]))).collect();
-    writeln!(md, "Hip muscles at one-foot 120 (N, seat / none / study): {}.\n", cells.join("; ")).unwrap();
+    writeln!(md, "Hip muscles at {} (N, seat / none / study): {}.\n", prose_name(c0), cells.join("; ")).unwrap();
     // Where the seat pushes: the seat force moves, the muscles do not (the hip's other coordinates are held).
-    writeln!(md, "### Where the seat pushes, and friction\n\nOne-foot 120 with the contact point moved along the femur (fraction of the hip-to-knee line) and with friction. The seat force changes with the point; the muscles, whose largest change against the default is shown, do not, because only the seat's hip-flexion moment is not already carried by the hip_adduction and hip_rotation supports:\n").unwrap();
+    writeln!(md, "### Where the seat pushes, and friction\n\nThe {} condition with the contact point moved along the femur (fraction of the hip-to-knee line) and with friction. The seat force changes with the point; the muscles, whose largest change against the default is shown, do not, because only the seat's hip-flexion moment is not already carried by the hip_adduction and hip_rotation supports:\n", prose_name(c0)).unwrap();
     writeln!(md, "| variant | seat normal (N) | friction (N) | largest activation | largest muscle-force change against the default (N) |\n|---|---|---|---|---|").unwrap();
     let base = condition_request(average, &cond(c0)?, factors, "minmax");
     let variants: Vec<(String, Value)> = [0.3, 0.5, 0.7, 0.9]
@@ -349,33 +372,34 @@ fn evidence(model: &Model, average: &Value, factors: &Value, t44: &Value, cond: 
     }
     writeln!(md, "\nWith the plate free to push sideways and twist, the inclined foot lets it take part of the ankle and subtalar moments, which changes the plantarflexor share and recruits tibialis anterior (up to {:.0} N, against at most {:.0} N with the hip reactions); the study shows no tibialis anterior, so the hip reactions stay the default.\n", largest_ta[1], largest_ta[0]).unwrap();
     // Demands: gravity, seatback angle, subtalar.
-    writeln!(md, "### Joint demands at 120 degrees and what moves them\n\nMuscle moments (N m) the one-foot 120-degree condition asks for, and the knee-extensor sum (N), under variations that are *not* adopted: they show where the differences from the study come from.\n").unwrap();
+    writeln!(md, "### Joint demands at {} degrees and what moves them\n\nMuscle moments (N m) the {} condition asks for, and the knee-extensor sum (N), under variations that are *not* adopted: they show where the differences from the study come from.\n", knee_of(CONDITIONS[0]), prose_name(CONDITIONS[0])).unwrap();
     writeln!(md, "| variant | hip_flexion | knee_angle | ankle_angle | subtalar_angle | largest activation | knee extensors (N) | tibialis anterior (N) | peroneus brevis (N) |\n|---|---|---|---|---|---|---|---|---|").unwrap();
     let base = cond(CONDITIONS[0])?;
-    let variants: Vec<(&str, Value)> = vec![
-        ("as documented (seatback 100 deg, gravity on)", condition_request(average, &base, factors, "minmax")),
-        ("gravity off", {
+    let documented = crate::tasks::conventions::SEATBACK_DEG;
+    let [back_a, back_b] = SEATBACK_TRIES_DEG;
+    let seatback = |tilt: f64| {
+        let mut r = condition_request(average, &base, factors, "minmax");
+        r["seatback_deg"] = json!(documented + tilt);
+        (format!("torso line {tilt} deg further back (seatback {})", documented + tilt), r)
+    };
+    let centre = crate::tasks::conventions::FOOT_CENTRE_CALCN_M;
+    let medial_z = centre[2] - MEDIAL_SHIFT_M;
+    let variants: Vec<(String, Value)> = vec![
+        (format!("as documented (seatback {documented} deg, gravity on)"), condition_request(average, &base, factors, "minmax")),
+        ("gravity off".into(), {
             let mut r = condition_request(average, &base, factors, "minmax");
             r["gravity"] = json!(false);
             r
         }),
-        ("torso line 4 deg further back (seatback 104)", {
+        seatback(back_a),
+        seatback(back_b),
+        (format!("foot centre {} cm medial (calcn z {medial_z} m)", 100.0 * MEDIAL_SHIFT_M), {
             let mut r = condition_request(average, &base, factors, "minmax");
-            r["seatback_deg"] = json!(104.0);
+            r["foot_centre_calcn_m"] = json!([centre[0], centre[1], medial_z]);
             r
         }),
-        ("torso line 8 deg further back (seatback 108)", {
-            let mut r = condition_request(average, &base, factors, "minmax");
-            r["seatback_deg"] = json!(108.0);
-            r
-        }),
-        ("foot centre 2 cm medial (calcn z -0.02 m)", {
-            let mut r = condition_request(average, &base, factors, "minmax");
-            r["foot_centre_calcn_m"] = json!([0.12, -0.01, -0.02]);
-            r
-        }),
-        ("no seat", without_seat(condition_request(average, &base, factors, "minmax"))),
-        ("no seat, gravity off", {
+        ("no seat".into(), without_seat(condition_request(average, &base, factors, "minmax"))),
+        ("no seat, gravity off".into(), {
             let mut r = without_seat(condition_request(average, &base, factors, "minmax"));
             r["gravity"] = json!(false);
             r
@@ -396,9 +420,9 @@ fn evidence(model: &Model, average: &Value, factors: &Value, t44: &Value, cond: 
     let ke = |r: &Value| group_sum(r, REPORT_GROUPS[1].1);
     let ta = |r: &Value| force(r, "right", "TibialisAnterior");
     let pb = |r: &Value| force(r, "right", "PeroneusBrevis");
-    writeln!(md, "Reading: without the seat the muscles must supply {:.1} N m of hip flexion, {:.1} N m of it for the leg's weight (gravity on, as specified; {:.1} N m with gravity off), and the hip flexors set the largest activation ({:.3}: {}). The seat, pushing {:.0} N under the thigh, carries {:.1} N m of it, and the largest activation falls to {:.3}, set by {}. The knee-extensor sum at 120 degrees ({:.0} N, against the study's {:.0} N) comes from the knee and hip demands of the posture: a torso line 4 or 8 degrees further back lowers it to {:.0} or {:.0} N, but the study does not give that angle, so it stays at the documented 100-degree seatback. The subtalar demand ({:+.1} N m, inversion) comes from the pedal load at the documented foot centre about gait2392's oblique subtalar axis; tibialis posterior carries it (tibialis anterior {:.0} N, peroneus brevis {:.0} N). With the load 2 cm medial the demand falls to {:+.1} N m and peroneus brevis rises to {:.0} N (tibialis anterior {:.0} N); the foot centre stays as documented.\n",
+    writeln!(md, "Reading: without the seat the muscles must supply {:.1} N m of hip flexion, {:.1} N m of it for the leg's weight (gravity on, as specified; {:.1} N m with gravity off), and the hip flexors set the largest activation ({:.3}: {}). The seat, pushing {:.0} N under the thigh, carries {:.1} N m of it, and the largest activation falls to {:.3}, set by {}. The knee-extensor sum at {} degrees ({:.0} N, against the study's {:.0} N) comes from the knee and hip demands of the posture: a torso line {back_a} or {back_b} degrees further back lowers it to {:.0} or {:.0} N, but the study does not give that angle, so it stays at the documented {documented}-degree seatback. The subtalar demand ({:+.1} N m, inversion) comes from the pedal load at the documented foot centre about gait2392's oblique subtalar axis; tibialis posterior carries it (tibialis anterior {:.0} N, peroneus brevis {:.0} N). With the load {} cm medial the demand falls to {:+.1} N m and peroneus brevis rises to {:.0} N (tibialis anterior {:.0} N); the foot centre stays as documented.\n",
         hip(none), hip(none) - hip(none_nog), hip(none_nog), f(&none["max_activation"]), at_level(none), seat_n(doc), hip(none) - hip(doc), f(&doc["max_activation"]), at_level(doc),
-        ke(doc), REPORT_GROUPS[1].1.iter().map(|n| f(&t44[n]["forces_N"][CONDITIONS[0]])).sum::<f64>(), ke(back4), ke(back8), sub(doc), ta(doc), pb(doc), sub(medial), pb(medial), ta(medial)).unwrap();
+        knee_of(CONDITIONS[0]), ke(doc), REPORT_GROUPS[1].1.iter().map(|n| f(&t44[n]["forces_N"][CONDITIONS[0]])).sum::<f64>(), ke(back4), ke(back8), sub(doc), ta(doc), pb(doc), 100.0 * MEDIAL_SHIFT_M, sub(medial), pb(medial), ta(medial)).unwrap();
     Ok(md)
 }
 
@@ -415,11 +439,11 @@ fn run_trials(model: &Model, subjects_dir: &Path, seat: bool, progress: &mut dyn
     let mut rows = Vec::new();
     let mut betas = Vec::new();
     let mut failures = Vec::new();
-    for i in 1..=12 {
+    for i in 1..=crate::subjects::STUDY_SUBJECTS {
         let subject = read_json(&subjects_dir.join(format!("subject{i:02}.json")))?;
         let id = subject["id"].as_str().unwrap_or("?").to_string();
         let factors = subject["study"]["strength_factors"].clone();
-        progress(&format!("144 trials ({}): {id}", if seat { "seat under the thigh" } else { "no seat" }));
+        progress(&format!("Appendix C trials ({}): {id}", if seat { "seat under the thigh" } else { "no seat" }));
         for c in subject["conditions"].as_array().ok_or("conditions")? {
             let test = c["test"].as_str().unwrap_or("?").to_string();
             let req = condition_request(&subject, c, &factors, "minmax");
@@ -458,12 +482,14 @@ fn trials(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dyn FnM
         writeln!(csv, "{s},{t},{},{ch},{m},{p:.6},{:.6}", if *max { "max" } else { "half" }, r0.5).unwrap();
     }
     std::fs::write(out.join("figure_4_5.csv"), csv).map_err(|e| e.to_string())?;
-    writeln!(md, "## 3. The 144 subject trials against measured EMG (Figure 4-5)\n").unwrap();
-    writeln!(md, "Each trial of Appendix C with the subject's own dimensions and mass and the study's Table 4-2 factors, `minmax`, right leg, with the seat under the thigh (the default) and without it (`\"seat\": \"none\"`). Predicted channel activation (force over strength; MG and LG both against Gastrocnemius; GMED and GMAX against the three gluteus medius / maximus parts as a whole, their total force over total strength) against the measured EMG level. Data: [figure_4_5.csv](figure_4_5.csv); plot (default): [figure_4_5.svg](figure_4_5.svg) (measured vertical, predicted horizontal, black maximal, gray 50% trials, as the study's figure; the axes reach the largest value, nothing is clipped).\n").unwrap();
-    let beyond = |b: &[f64]| b.iter().filter(|&&x| x > 1.0 + 1e-6).count();
+    // Every trial is either solved or a failure.
+    let total = betas.len() + failures.len();
+    writeln!(md, "## 3. The {total} subject trials against measured EMG (Figure 4-5)\n").unwrap();
+    writeln!(md, "Each trial of Appendix C with the subject's own dimensions and mass and the study's Table 4-2 factors, `minmax`, right leg, with the seat under the thigh (the default) and without it (`\"seat\": \"none\"`). Predicted channel activation (force over strength; MG and LG both against Gastrocnemius; GMED and GMAX against the three gluteus medius / maximus parts as a whole, their total force over total strength) against the measured EMG level. Data: [figure_4_5.csv](figure_4_5.csv); plot (default): [figure_4_5.svg](figure_4_5.svg) (measured vertical, predicted horizontal, black maximal, gray {HALF_LEVEL_PERCENT}% trials, as the study's figure; the axes reach the largest value, nothing is clipped).\n").unwrap();
+    let beyond = |b: &[f64]| b.iter().filter(|&&x| x > FULL_ACTIVATION + 1e-6).count();
     let mean = |b: &[f64]| b.iter().sum::<f64>() / b.len().max(1) as f64;
     let fails = |f: &[String]| if f.is_empty() { String::new() } else { format!("; without a solution: {}", f.join("; ")) };
-    writeln!(md, "Trials solved: {} of 144 with the seat{}, {} of 144 without{}. Largest activation above 1 (beyond strength): **{} trials with the seat** (mean largest activation {:.2}), {} without (mean {:.2}).\n", betas.len(), fails(&failures), betas0.len(), fails(&failures0), beyond(&betas), mean(&betas), beyond(&betas0), mean(&betas0)).unwrap();
+    writeln!(md, "Trials solved: {} of {total} with the seat{}, {} of {total} without{}. Largest activation above {FULL_ACTIVATION} (beyond strength): **{} trials with the seat** (mean largest activation {:.2}), {} without (mean {:.2}).\n", betas.len(), fails(&failures), betas0.len(), fails(&failures0), beyond(&betas), mean(&betas), beyond(&betas0), mean(&betas0)).unwrap();
     writeln!(md, "| channel | trials | correlation, seat | RMS, seat | correlation, no seat | RMS, no seat | mean measured | mean predicted, seat | mean predicted, no seat |\n|---|---|---|---|---|---|---|---|---|").unwrap();
     let mut panels = Vec::new();
     let top = rows.iter().map(|r| r.4.max(r.5)).filter(|v| v.is_finite()).fold(1.0, f64::max);
@@ -475,6 +501,6 @@ fn trials(model: &Model, subjects_dir: &Path, out: &Path, progress: &mut dyn FnM
         panels.push(Panel { title: ch.to_string(), x_label: "predicted", y_label: "measured", points: rows.iter().filter(|r| r.3 == ch).map(|r| (r.5, r.4, r.2)).collect(), max: (top * 10.0).ceil() / 10.0 });
     }
     writeln!(md).unwrap();
-    scatter_grid(&out.join("figure_4_5.svg"), &panels, 4, "Measured (vertical) vs predicted (horizontal) activation, 144 trials, minmax, seat under the thigh", &[("maximal trials", true), ("50% trials", false)])?;
+    scatter_grid(&out.join("figure_4_5.svg"), &panels, 4, &format!("Measured (vertical) vs predicted (horizontal) activation, {total} trials, minmax, seat under the thigh"), &[("maximal trials", true), (&format!("{HALF_LEVEL_PERCENT}% trials"), false)])?;
     Ok(md)
 }
