@@ -8,6 +8,7 @@ use crate::tasks::response::{EmgSessionUsed, PredictionAnswer};
 use axum::body::{Body, Bytes};
 use axum::extract::{Query, State};
 use std::collections::HashMap;
+use std::sync::Arc;
 use axum::http::header;
 use axum::response::{IntoResponse, Response};
 use axum::Json;
@@ -148,6 +149,7 @@ pub async fn batch(_: ReadAccess, State(app): State<AppState>, JsonBody(body): J
     // Enough items in flight to keep every solver worker busy while one is written.
     let window = 2 * app.limits.cpu_workers.max(1);
     let (tx, rx) = tokio::sync::mpsc::channel::<Bytes>(window);
+    let fields: Option<Arc<[Field]>> = fields.map(Arc::from);
     tokio::spawn(async move {
         let mut todo = requests.into_iter().enumerate();
         let mut running = std::collections::VecDeque::new();
@@ -155,16 +157,18 @@ pub async fn batch(_: ReadAccess, State(app): State<AppState>, JsonBody(body): J
         loop {
             while running.len() < window {
                 let Some((i, r)) = todo.next() else { break };
-                let app = app.clone();
-                running.push_back((i, tokio::spawn(async move { predict_one(&app, r).await })));
+                let (app, fields) = (app.clone(), fields.clone());
+                running.push_back((i, tokio::spawn(async move { batch_item_json(&app, i, r, fields).await })));
             }
             let Some((i, next)) = running.pop_front() else { break };
-            let r = next.await.unwrap_or_else(|e| Err(ApiError::Internal(format!("batch item: {e}"))));
-            let item = batch_item(i, r, fields.as_deref());
+            let item = match next.await {
+                Ok(json) => json,
+                Err(e) => item_json(i, Err(ApiError::Internal(format!("batch item: {e}"))), fields.as_deref()),
+            };
             if !out.ends_with(b"[") {
                 out.push(b',');
             }
-            serde_json::to_writer(&mut out, &item).expect("a batch item serialises");
+            out.extend_from_slice(&item);
             if tx.send(Bytes::from(std::mem::take(&mut out))).await.is_err() {
                 // The client has gone: stop solving for it.
                 running.iter().for_each(|(_, h)| h.abort());
@@ -179,6 +183,37 @@ pub async fn batch(_: ReadAccess, State(app): State<AppState>, JsonBody(body): J
     let mut rx = rx;
     let chunks = futures_util::stream::poll_fn(move |cx| rx.poll_recv(cx).map(|c| c.map(Ok::<_, std::convert::Infallible>)));
     Ok(([(header::CONTENT_TYPE, "application/json")], Body::from_stream(chunks)).into_response())
+}
+
+/// One batch item as JSON text. An item that names no stored subject (nothing to read
+/// from the store) is parsed, solved and written on the solver thread, so that the async
+/// workers only move bytes; the others resolve their stored data first, as the single
+/// route does. Either way the item is what `POST /v1/predictions` would answer.
+async fn batch_item_json(app: &AppState, i: usize, body: Value, fields: Option<Arc<[Field]>>) -> Vec<u8> {
+    if body.get("subject_id").is_some() {
+        let r = predict_one(app, body).await;
+        return item_json(i, r, fields.as_deref());
+    }
+    let (predict, metrics) = (app.engine.predict, app.metrics.clone());
+    let on_solver = {
+        let fields = fields.clone();
+        app.cpu(move |model| {
+            let solved = (|| -> Result<Prediction, ApiError> {
+                let req: PredictionRequest = from_value(body)?;
+                req.validate()?;
+                let out = predict(model, &req)?;
+                metrics.observe_prediction(&out);
+                Ok(out)
+            })();
+            item_json(i, solved, fields.as_deref())
+        })
+        .await
+    };
+    on_solver.unwrap_or_else(|e| item_json(i, Err(e), fields.as_deref()))
+}
+
+fn item_json(i: usize, r: Result<Prediction, ApiError>, fields: Option<&[Field]>) -> Vec<u8> {
+    serde_json::to_vec(&batch_item(i, r, fields)).expect("a batch item serialises")
 }
 
 fn batch_item(i: usize, r: Result<Prediction, ApiError>, fields: Option<&[Field]>) -> BatchItem {
