@@ -102,7 +102,7 @@ fn fast_min_norm(sc: &Scaled, beta: f64, ub: &[f64], settings: &RecruitSettings,
 
 /// Stage 2 by the certified dual path (`dual.rs`), if on; its stage says whether it
 /// certified and, if not, why Clarabel solves the stage instead.
-fn dual_min_norm(sc: &Scaled, ub: &[f64], contact_guess: Option<&[f64]>, settings: &RecruitSettings, stages: &mut Vec<StageInfo>) -> Option<(Vec<f64>, Vec<f64>)> {
+pub(crate) fn dual_min_norm(sc: &Scaled, ub: &[f64], contact_guess: Option<&[f64]>, settings: &RecruitSettings, stages: &mut Vec<StageInfo>) -> Option<(Vec<f64>, Vec<f64>)> {
     if !settings.dual_fast_path {
         return None;
     }

@@ -1,7 +1,9 @@
 //! Polynomial recruitment: `min sum a_i^p`, p = 2 or 3, no implicit upper bound.
 //!
 //! * p = 2: `min t  s.t.  ||a||_2 <= t` (one second-order cone; same minimizer as
-//!   `sum a_i^2`).
+//!   `sum a_i^2`). This is min/max's stage 2 without the level cap, so it goes first
+//!   through the same certified dual path (`dual.rs`, setting `dual_fast_path`);
+//!   Clarabel solves it when that path cannot certify.
 //! * p = 3: `min sum t_i  s.t.  (t_i, y, a_i) in K_pow(1/3),  y = 1`, i.e.
 //!   `t_i^(1/3) >= |a_i|`, and `a_i >= lower_i >= 0`, so `t_i >= a_i^3`.
 
@@ -71,6 +73,11 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
 fn solve_once(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings, power: u32) -> Run {
     let n = sc.n;
     let mut stages = Vec::new();
+    if power == 2 {
+        if let Some((a, y)) = super::minmax::dual_min_norm(sc, &sc.upper, None, settings, &mut stages) {
+            return Run { activations: Some(a), contacts: Some(y), status: RecruitStatus::Solved, stages, levels: vec![], polished: true, fallback: None, level_groups: vec![] };
+        }
+    }
     if settings.fast_polish {
         // quick guess at the loose tolerance, exact polish; else the full-accuracy solve
         let (model, out) = model_and_solve(sc, &guess_settings(settings), power, &format!("poly{power}-guess"));
