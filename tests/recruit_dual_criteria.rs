@@ -1,8 +1,8 @@
-//! Polynomial recruitment with p = 2 through the certified dual path against Clarabel:
-//! random valid requests of both tasks, seat under the thigh and no seat (fixed seeds,
-//! 20,000 in all by default), each solved with the fast path (the default) and with
-//! Clarabel alone (`dual_fast_path: false`). `min sum a_i^2` is min/max's stage 2 without
-//! the level cap, so the same certificate applies; where the fast path answers, its
+//! The certified dual path in the other criteria against Clarabel: polynomial p = 2
+//! (`min sum a_i^2`, min/max's stage 2 without the level cap). Random valid requests of
+//! both tasks, seat under the thigh and no seat (fixed seeds; 20,000 by default), each
+//! solved with the fast path (the default) and with Clarabel alone
+//! (`dual_fast_path: false`); where the fast path answers, its
 //! activations equal Clarabel's within 1e-7 of the largest activation and the seat's
 //! normal force within 1e-7 of its scale; where it declines, the stage says why.
 
@@ -16,28 +16,28 @@ use legforce::recruit::RecruitSettings;
 use legforce::tasks::{self, PredictionRequest};
 use serde_json::json;
 
-fn request(rng: &mut Rng, task: &str, seat: &str) -> PredictionRequest {
+fn request(rng: &mut Rng, task: &str, seat: &str, criterion: &serde_json::Value) -> PredictionRequest {
     let r = json!({
         "subject": {"mass_kg": rng.uniform(50.0, 110.0), "stature_cm": rng.uniform(160.0, 195.0), "hip_to_hip_cm": rng.uniform(14.0, 19.0), "femur_cm": rng.uniform(38.0, 48.0), "leg_cm": rng.uniform(36.0, 46.0)},
         "task": task,
         "posture": {"convention": "seed", "hip_flexion": rng.uniform(90.0, 140.0), "hip_abduction": rng.uniform(80.0, 110.0), "knee": rng.uniform(70.0, 170.0), "ankle": rng.uniform(50.0, 130.0)},
         "pedal": {"force_x_N": rng.uniform(0.0, 1500.0), "force_y_N": rng.uniform(0.0, 1500.0), "torque_z_Nm": rng.uniform(-150.0, 150.0)},
         "seat": seat,
-        "criterion": "polynomial",
-        "power": 2,
     });
+    let mut r = r;
+    r.as_object_mut().unwrap().extend(criterion.as_object().unwrap().clone());
     parse_json(&r.to_string()).unwrap()
 }
 
 /// (legs compared, legs certified, legs declined, worst activation gap of the level, a declined reason)
-fn sweep(task: &'static str, seat: &'static str, seed: u64, n: usize) -> (usize, usize, usize, f64, Option<String>) {
+fn sweep(criterion: &serde_json::Value, task: &'static str, seat: &'static str, seed: u64, n: usize) -> (usize, usize, usize, f64, Option<String>) {
     let model = Model::embedded();
     let mut rng = Rng::new(seed);
     let fast = RecruitSettings::default();
     let clarabel = RecruitSettings { dual_fast_path: false, ..RecruitSettings::default() };
     let (mut compared, mut certified, mut declined, mut worst, mut reason) = (0, 0, 0, 0.0f64, None);
     for i in 0..n {
-        let req = request(&mut rng, task, seat);
+        let req = request(&mut rng, task, seat, criterion);
         let (scaled, case) = req.load_case(&model).unwrap();
         let mut ws = Workspace::new(&scaled);
         let (a, b) = match (tasks::solve(&scaled, &case, &mut ws, &fast), tasks::solve(&scaled, &case, &mut ws, &clarabel)) {
@@ -55,7 +55,7 @@ fn sweep(task: &'static str, seat: &'static str, seed: u64, n: usize) -> (usize,
             };
             if dual.status == "Certified" {
                 certified += 1;
-                assert_eq!(ra.stages.len(), 1, "a certified answer is the whole solve: {:?}", ra.stages);
+                assert_eq!(ra.stages.last().map(|s| s.name.as_str()), Some("min-norm-dual"), "a certified answer ends the solve: {:?}", ra.stages);
             } else {
                 declined += 1;
                 assert!(dual.status.starts_with("NotCertified: "), "{}", dual.status);
@@ -66,7 +66,7 @@ fn sweep(task: &'static str, seat: &'static str, seed: u64, n: usize) -> (usize,
             let da = ra.activations.iter().zip(rb.activations.iter()).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max) / level;
             // Clarabel's answer unpolished is accurate to about the root of its gap only.
             let tol = if rb.polished { 1e-7 } else { 1e-2 };
-            assert!(da <= tol, "{task} {seat} #{i} {:?}: activations differ by {da:.3e} of the largest\n{}", la.side, serde_json::to_string(&req).unwrap());
+            assert!(da <= tol, "{task} {seat} #{i} {:?}: activations differ by {da:.3e} of the largest; Clarabel's stages {:?}\n{}", la.side, rb.stages.iter().map(|s| format!("{} {}", s.name, s.status)).collect::<Vec<_>>(), serde_json::to_string(&req).unwrap());
             if rb.polished {
                 worst = worst.max(da);
             }
@@ -78,14 +78,19 @@ fn sweep(task: &'static str, seat: &'static str, seed: u64, n: usize) -> (usize,
     (compared, certified, declined, worst, reason)
 }
 
+fn sweep_all(criterion: serde_json::Value, n: usize, seed: u64) {
+    let c = criterion.clone();
+    let one = std::thread::spawn(move || (sweep(&c, "one_foot_braking", "thigh", seed, n), sweep(&c, "one_foot_braking", "none", seed + 1, n)));
+    let two = (sweep(&criterion, "two_foot_bracing", "thigh", seed + 2, n), sweep(&criterion, "two_foot_bracing", "none", seed + 3, n));
+    let one = one.join().unwrap();
+    for (name, (compared, certified, declined, worst, reason)) in [("one-foot, seat", one.0), ("one-foot, no seat", one.1), ("two-foot, seat", two.0), ("two-foot, no seat", two.1)] {
+        eprintln!("{criterion} {name}: {n} requests, {compared} legs compared, {certified} certified, {declined} declined ({reason:?}), worst |a - a_clarabel| {worst:.2e} of the largest activation");
+        assert!(certified > 9 * compared / 10, "{name}: the fast path must answer most problems ({certified} of {compared})");
+    }
+}
+
 #[test]
 fn polynomial_two_by_the_dual_path_equals_clarabel_on_twenty_thousand_problems() {
     let n: usize = std::env::var("LEGFORCE_DUAL_SWEEP").ok().and_then(|v| v.parse().ok()).unwrap_or(5_000);
-    let one = std::thread::spawn(move || (sweep("one_foot_braking", "thigh", 31, n), sweep("one_foot_braking", "none", 32, n)));
-    let two = (sweep("two_foot_bracing", "thigh", 33, n), sweep("two_foot_bracing", "none", 34, n));
-    let one = one.join().unwrap();
-    for (name, (compared, certified, declined, worst, reason)) in [("one-foot, seat", one.0), ("one-foot, no seat", one.1), ("two-foot, seat", two.0), ("two-foot, no seat", two.1)] {
-        eprintln!("{name}: {n} requests, {compared} legs compared, {certified} certified, {declined} declined ({reason:?}), worst |a - a_clarabel| {worst:.2e} of the largest activation");
-        assert!(certified > 9 * compared / 10, "{name}: the fast path must answer most problems ({certified} of {compared})");
-    }
+    sweep_all(json!({"criterion": "polynomial", "power": 2}), n, 31);
 }
