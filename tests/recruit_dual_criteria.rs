@@ -17,14 +17,7 @@ use legforce::tasks::{self, PredictionRequest};
 use serde_json::json;
 
 fn request(rng: &mut Rng, task: &str, seat: &str, criterion: &serde_json::Value) -> PredictionRequest {
-    let r = json!({
-        "subject": {"mass_kg": rng.uniform(50.0, 110.0), "stature_cm": rng.uniform(160.0, 195.0), "hip_to_hip_cm": rng.uniform(14.0, 19.0), "femur_cm": rng.uniform(38.0, 48.0), "leg_cm": rng.uniform(36.0, 46.0)},
-        "task": task,
-        "posture": {"convention": "seed", "hip_flexion": rng.uniform(90.0, 140.0), "hip_abduction": rng.uniform(80.0, 110.0), "knee": rng.uniform(70.0, 170.0), "ankle": rng.uniform(50.0, 130.0)},
-        "pedal": {"force_x_N": rng.uniform(0.0, 1500.0), "force_y_N": rng.uniform(0.0, 1500.0), "torque_z_Nm": rng.uniform(-150.0, 150.0)},
-        "seat": seat,
-    });
-    let mut r = r;
+    let mut r = common::random_request(rng, task, seat);
     r.as_object_mut().unwrap().extend(criterion.as_object().unwrap().clone());
     parse_json(&r.to_string()).unwrap()
 }

@@ -32,6 +32,18 @@ impl Rng {
     }
 }
 
+/// A random valid prediction request of `task` with `seat` ("thigh" or "none"), across
+/// and beyond the study's ranges (subject, posture, pedal load), without a criterion.
+pub fn random_request(rng: &mut Rng, task: &str, seat: &str) -> serde_json::Value {
+    serde_json::json!({
+        "subject": {"mass_kg": rng.uniform(50.0, 110.0), "stature_cm": rng.uniform(160.0, 195.0), "hip_to_hip_cm": rng.uniform(14.0, 19.0), "femur_cm": rng.uniform(38.0, 48.0), "leg_cm": rng.uniform(36.0, 46.0)},
+        "task": task,
+        "posture": {"convention": "seed", "hip_flexion": rng.uniform(90.0, 140.0), "hip_abduction": rng.uniform(80.0, 110.0), "knee": rng.uniform(70.0, 170.0), "ankle": rng.uniform(50.0, 130.0)},
+        "pedal": {"force_x_N": rng.uniform(0.0, 1500.0), "force_y_N": rng.uniform(0.0, 1500.0), "torque_z_Nm": rng.uniform(-150.0, 150.0)},
+        "seat": seat,
+    })
+}
+
 pub const DOFS: [&str; 6] = ["hip_flexion_r", "hip_adduction_r", "hip_rotation_r", "knee_angle_r", "ankle_angle_r", "subtalar_angle_r"];
 
 /// Which dofs each of the 35 muscles crosses: 12 hip, 5 hip+knee, 4 knee, 2 knee+ankle, 12 ankle/foot.
