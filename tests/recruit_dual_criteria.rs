@@ -87,3 +87,66 @@ fn polynomial_two_by_the_dual_path_equals_clarabel_on_twenty_thousand_problems()
     let n: usize = std::env::var("LEGFORCE_DUAL_SWEEP").ok().and_then(|v| v.parse().ok()).unwrap_or(5_000);
     sweep_all(json!({"criterion": "polynomial", "power": 2}), n, 31);
 }
+
+/// The lexicographic criterion's last stage: the min-norm point under the groups' caps.
+/// Its levels are Clarabel's either way, and Clarabel's answer of that stage is its
+/// interior point, unpolished (it is often AlmostSolved with the seat), so the certified
+/// answer is checked on its own terms, exactly: it meets the loads (residual), its
+/// groups' caps and its bounds, holds the first level as its largest activation, and is
+/// no longer than Clarabel's point by more than that point's own inaccuracy allows.
+#[test]
+fn the_lexicographic_min_norm_stage_by_the_dual_path_is_exact_and_no_longer_than_clarabels() {
+    let n: usize = std::env::var("LEGFORCE_DUAL_SWEEP").ok().and_then(|v| v.parse().ok()).map_or(2_000, |k: usize| k / 2);
+    let model = Model::embedded();
+    let fast = RecruitSettings::default();
+    let clarabel = RecruitSettings { dual_fast_path: false, ..RecruitSettings::default() };
+    let cap = |level: f64| level.max(0.0) * (1.0 + fast.level_rel_tol) + fast.level_abs_tol;
+    for (task, seed) in [("one_foot_braking", 41), ("two_foot_bracing", 43)] {
+        let mut rng = Rng::new(seed);
+        let (mut legs, mut certified, mut clarabel_inexact, mut worst_clarabel_residual, mut worst_norm_gap) = (0, 0, 0, 0.0f64, f64::NEG_INFINITY);
+        let mut reasons = std::collections::BTreeMap::new();
+        for i in 0..n {
+            let seat = if i % 2 == 0 { "thigh" } else { "none" };
+            let req = request(&mut rng, task, seat, &json!({"criterion": "minmax_lexicographic"}));
+            let (scaled, case) = req.load_case(&model).unwrap();
+            let mut ws = Workspace::new(&scaled);
+            let (Ok(a), Ok(b)) = (tasks::solve(&scaled, &case, &mut ws, &fast), tasks::solve(&scaled, &case, &mut ws, &clarabel)) else { continue };
+            for (la, lb) in a.legs.iter().zip(&b.legs) {
+                let (ra, rb) = (&la.recruitment, &lb.recruitment);
+                let Some(dual) = ra.stages.iter().find(|s| s.name == "min-norm-dual") else { continue };
+                legs += 1;
+                if dual.status != "Certified" {
+                    *reasons.entry(dual.status.clone()).or_insert(0usize) += 1;
+                    continue;
+                }
+                certified += 1;
+                let scale = 1.0 + ra.forces.amax();
+                assert!(ra.residual_norm <= 1e-10 * scale, "{task} {seat} #{i}: residual {} N m", ra.residual_norm);
+                for (g, level) in ra.level_groups.iter().zip(&ra.levels) {
+                    for &k in g {
+                        assert!(ra.activations[k] <= cap(*level) * (1.0 + 1e-12), "{task} {seat} #{i}: muscle {k} at {} above its group's cap {}", ra.activations[k], cap(*level));
+                    }
+                }
+                // the first level within its cap (the min-norm point may use the cap's slack)
+                assert!(ra.max_activation <= cap(ra.levels[0]) * (1.0 + 1e-12) && ra.max_activation >= ra.levels[0] * (1.0 - 1e-9), "{task} {seat} #{i}: largest activation {} against level 1 {}", ra.max_activation, ra.levels[0]);
+                let clarabel_exact = rb.stages.last().is_some_and(|s| s.status == "Solved");
+                clarabel_inexact += !clarabel_exact as usize;
+                worst_clarabel_residual = worst_clarabel_residual.max(rb.residual_norm / scale);
+                // A point that misses its caps by v or the loads by r (relative) can be shorter
+                // than the exact minimum by up to the problem's sensitivity times that; the
+                // lexicographic stages' sensitivity is up to ~4.5e4 (docs/recruitment.md), so 1e5.
+                let gap = (ra.activations.norm() - rb.activations.norm()) / rb.activations.norm();
+                worst_norm_gap = worst_norm_gap.max(gap);
+                let viol = |r: &legforce::recruit::Recruitment| r.level_groups.iter().zip(&r.levels).flat_map(|(g, l)| g.iter().map(move |&k| (k, *l))).map(|(k, l)| r.activations[k] - cap(l)).fold(f64::NEG_INFINITY, f64::max);
+                let allowed = 1e-6 + 1e5 * (viol(rb).max(0.0) + rb.residual_norm / scale);
+                assert!(viol(ra) <= 0.0 || ra.level_groups.is_empty(), "certified caps hold");
+                assert!(gap <= allowed, "{task} {seat} #{i}: the certified answer is {gap:.2e} longer than Clarabel's (allowed {allowed:.2e}); residuals {:.2e} / {:.2e}, cap violations {:.2e} / {:.2e}, lower-bound violations {:.2e} / {:.2e}, levels {:?} / {:?}, groups {:?} / {:?}, stages {:?} / {:?}", ra.residual_norm, rb.residual_norm, viol(ra), viol(rb), ra.activations.min(), rb.activations.min(), ra.levels, rb.levels, ra.level_groups, rb.level_groups, ra.stages.iter().map(|s| format!("{} {}", s.name, s.status)).collect::<Vec<_>>(), rb.stages.iter().map(|s| format!("{} {}", s.name, s.status)).collect::<Vec<_>>());
+            }
+        }
+        eprintln!("lexicographic {task}: {n} requests (seat and none alternating), {legs} legs, {certified} certified; Clarabel's last stage inexact in {clarabel_inexact}, its residual up to {worst_clarabel_residual:.2e} of the force scale; certified norm minus Clarabel's at most {worst_norm_gap:+.2e} of it; declined: {reasons:?}");
+        // Measured (2,000 requests each): 55% and 57% of the legs; the dual Newton ran out of
+        // its 60 steps on 774 and 753, stalled on an active set failing the KKT check on 129
+        // and 110. Clarabel answers those.
+        assert!(certified >= legs / 2, "{task}: the fast path answered {certified} of {legs} legs");
+    }
+}

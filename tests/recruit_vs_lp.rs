@@ -127,7 +127,9 @@ fn lexicographic_levels_match_the_simplex_level_by_level() {
         let r = solve(&p, &settings).unwrap();
         assert_eq!(r.status, RecruitStatus::Solved, "problem {k}: {}", r.status);
         for (s, st) in r.stages.iter().enumerate() {
-            let failed = st.status != "Solved" && st.status != "AlmostSolved";
+            // a certified fast path that declines hands the stage to Clarabel (the next stage): not a failure
+            let declined = st.status.starts_with("NotCertified: ");
+            let failed = st.status != "Solved" && st.status != "AlmostSolved" && st.status != "Certified" && !declined;
             let retried = r.stages.get(s + 1).is_some_and(|next| next.name == format!("{}-relaxed", st.name) && next.status == "Solved");
             assert!(!failed || retried || r.fallback.is_some(), "problem {k}: stage {} ended {} but the result has no fallback note", st.name, st.status);
         }

@@ -16,8 +16,8 @@
 //! remaining muscle (tiny levels are not split further). A later level LP reported infeasible
 //! (held caps a hair too tight for the interior point) is retried once with the held
 //! caps relaxed 100x (except the first group's, which sets the reported maximum); if a later level LP still fails, splitting stops there and the
-//! remaining muscles are held under the last level (visible in `stages`/`levels`). At most n level stages, then the min-norm SOC stage of
-//! `minmax.rs` over the groups. The lexicographic point is unique, so that stage only
+//! remaining muscles are held under the last level (visible in `stages`/`levels`). At most n level stages, then the min-norm stage of
+//! `minmax.rs` over the groups (its certified dual path first, Clarabel when that declines). The lexicographic point is unique, so that stage only
 //! refines it: if it fails, the last level LP's point is kept (status still Solved,
 //! subject to the residual check). The group structure is not polished (`polished`
 //! is false).
@@ -150,6 +150,18 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
         groups.push((tight, beta));
     }
     let gcaps = capped(&groups, settings);
+    let level_groups: Vec<Vec<usize>> = groups.iter().map(|(m, _)| m.clone()).collect();
+    // The groups' caps are upper bounds of their members, so the certified dual path takes
+    // the stage as it takes min/max's; Clarabel when it declines.
+    let mut ub = sc.upper.clone();
+    for (members, c) in &gcaps {
+        for &i in members {
+            ub[i] = ub[i].min(*c);
+        }
+    }
+    if let Some((a, y)) = super::minmax::dual_min_norm(sc, &ub, last_contacts.as_deref(), settings, &mut stages) {
+        return Run { activations: Some(a), contacts: Some(y), status: RecruitStatus::Solved, stages, levels, polished: false, fallback, level_groups };
+    }
     let (soc_model, soc) = min_norm(sc, &sc.upper, &gcaps, settings, "min-norm-soc");
     stages.push(soc.info.clone());
     let (activations, contacts) = if soc.outcome() == Outcome::Solved {
@@ -162,6 +174,5 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
         });
         (last, last_contacts)
     };
-    let level_groups = groups.into_iter().map(|(m, _)| m).collect();
     Run { activations, contacts, status: RecruitStatus::Solved, stages, levels, polished: false, fallback, level_groups }
 }
