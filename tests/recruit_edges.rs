@@ -45,7 +45,8 @@ fn a_capped_polynomial_solve_reports_the_cap_and_no_min_max_answer() {
 fn fast_polish_answers_from_the_polished_guess_with_the_full_solves_answer() {
     let fast = RecruitSettings { fast_polish: true, dual_fast_path: false, ..RecruitSettings::default() };
     for (criterion, stages) in [
-        (Criterion::MinMax, vec!["minmax-lp", "min-norm-soc-guess"]),
+        // (stage 1 is the certified simplex: the level LP has its own fast path)
+        (Criterion::MinMax, vec!["minmax-simplex", "min-norm-soc-guess"]),
         (Criterion::Polynomial { power: 2 }, vec!["poly2-guess"]),
         (Criterion::Polynomial { power: 3 }, vec!["poly3-guess"]),
     ] {

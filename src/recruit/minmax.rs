@@ -180,40 +180,67 @@ pub(crate) fn activations_of(out: &StageOutcome, n: usize) -> Option<Vec<f64>> {
     }
 }
 
+/// Stage 1 by the certified simplex (`simplex.rs`), if on; its stage says whether it
+/// certified and, if not, why Clarabel solves the stage instead.
+fn simplex_level(sc: &Scaled, settings: &RecruitSettings, stages: &mut Vec<StageInfo>) -> Option<super::simplex::Level> {
+    if !settings.lp_fast_path {
+        return None;
+    }
+    let start = std::time::Instant::now();
+    let answer = super::simplex::level(sc, &sc.upper, &vec![true; sc.n]);
+    let time_us = start.elapsed().as_micros() as u64;
+    match answer {
+        Ok(level) => {
+            stages.push(StageInfo { name: "minmax-simplex".into(), status: "Certified".into(), iterations: level.pivots, time_us });
+            Some(level)
+        }
+        Err(why) => {
+            stages.push(StageInfo { name: "minmax-simplex".into(), status: format!("NotCertified: {why}; Clarabel solves the stage"), iterations: 0, time_us });
+            None
+        }
+    }
+}
+
 /// Min/max followed by the min-norm stage.
 pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings) -> Run {
     let n = sc.n;
-    let free = vec![true; n];
-    let (model, lp, _) = level_lp(sc, &sc.upper, &[], &free, settings, "minmax-lp");
-    let mut stages = vec![lp.info.clone()];
-    if lp.outcome() != Outcome::Solved {
-        let mut status = failed_status(p, &model, &lp);
-        if !matches!(status, RecruitStatus::Infeasible { .. }) {
-            if let Some(s) = elastic_status(p, sc, &sc.upper, settings, &mut stages) {
-                status = s;
+    let mut stages = Vec::new();
+    // Stage 1's level, and its point (kept if stage 2 fails) with its contact variables.
+    let (beta, point, point_contacts) = match simplex_level(sc, settings, &mut stages) {
+        Some(level) => (level.beta, Some(level.activations), (sc.n_contact() > 0).then_some(level.contacts)),
+        None => {
+            let free = vec![true; n];
+            let (model, lp, _) = level_lp(sc, &sc.upper, &[], &free, settings, "minmax-lp");
+            stages.push(lp.info.clone());
+            if lp.outcome() != Outcome::Solved {
+                let mut status = failed_status(p, &model, &lp);
+                if !matches!(status, RecruitStatus::Infeasible { .. }) {
+                    if let Some(s) = elastic_status(p, sc, &sc.upper, settings, &mut stages) {
+                        status = s;
+                    }
+                }
+                return Run { activations: activations_of(&lp, n), contacts: model.contact_values(&lp), status, stages, levels: vec![], polished: false, fallback: None, level_groups: vec![] };
             }
+            (lp.x[n].max(0.0), activations_of(&lp, n), model.contact_values(&lp))
         }
-        return Run { activations: activations_of(&lp, n), contacts: model.contact_values(&lp), status, stages, levels: vec![], polished: false, fallback: None, level_groups: vec![] };
-    }
-    let beta = lp.x[n].max(0.0);
+    };
     let c = cap(beta, settings);
     let ub: Vec<f64> = sc.upper.iter().map(|&u| u.min(c)).collect();
-    let contact_guess = model.contact_values(&lp);
-    let fast = dual_min_norm(sc, &ub, contact_guess.as_deref(), settings, &mut stages).or_else(|| fast_min_norm(sc, beta, &ub, settings, &mut stages));
+    let fast = dual_min_norm(sc, &ub, point_contacts.as_deref(), settings, &mut stages).or_else(|| fast_min_norm(sc, beta, &ub, settings, &mut stages));
     if let Some((a, y)) = fast {
         return Run { activations: Some(a), contacts: Some(y), status: RecruitStatus::Solved, stages, levels: vec![beta], polished: true, fallback: None, level_groups: vec![] };
     }
     let (model2, soc) = min_norm(sc, &ub, &[], settings, "min-norm-soc");
     stages.push(soc.info.clone());
     if soc.outcome() != Outcome::Solved {
-        // keep the LP's (feasible, optimal) point; report why uniqueness failed
+        // keep stage 1's (feasible, optimal) point; report why uniqueness failed
         let status = match failed_status(p, &model2, &soc) {
             RecruitStatus::Infeasible { reason } => RecruitStatus::NumericalError {
                 detail: format!("min-norm stage reported infeasible after a solved LP: {reason}"),
             },
             s => s,
         };
-        return Run { activations: activations_of(&lp, n), contacts: model.contact_values(&lp), status, stages, levels: vec![beta], polished: false, fallback: None, level_groups: vec![] };
+        return Run { activations: point, contacts: point_contacts, status, stages, levels: vec![beta], polished: false, fallback: None, level_groups: vec![] };
     }
     let (activations, contacts, polished) = match polish_point(sc, &ub, &model2, &soc, 2) {
         Some((a, y)) => (Some(a), Some(y), true),

@@ -20,6 +20,7 @@ mod polynomial;
 mod problem;
 mod scaling;
 mod settings;
+mod simplex;
 mod solution;
 
 pub use emg::{relax_lower_bounds, track, BoundRelaxation, Tracking, RELAX_TOL};

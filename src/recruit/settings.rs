@@ -42,6 +42,10 @@ pub struct RecruitSettings {
     /// on its dual, accepted only with a KKT certificate (`dual.rs`); Clarabel solves the
     /// stage when it is off or cannot certify (bool).
     pub dual_fast_path: bool,
+    /// Certified fast path of the min/max level LP (stage 1): a bounded-variable simplex on
+    /// the small equality basis, accepted only with a KKT certificate (`simplex.rs`);
+    /// Clarabel solves the stage when it is off or cannot certify (bool).
+    pub lp_fast_path: bool,
     /// Gap and feasibility tolerance of the guess (dimensionless).
     pub guess_tol: f64,
     /// Relative thickness of the level slab for the min/max guess (dimensionless);
@@ -82,6 +86,7 @@ impl Default for RecruitSettings {
             lex_floor_rel: 1e-4,
             fast_polish: false,
             dual_fast_path: true,
+            lp_fast_path: true,
             guess_tol: 1e-7,
             guess_level_rel_tol: 1e-5,
             max_residual_rel: 1e-6,
