@@ -4436,8 +4436,9 @@ components:
     SolverStage:
       type: object
       description: |-
-        One stage of the recruitment: a Clarabel interior-point solve, or the certified
-        dual path of the min-norm stage (`min-norm-dual`).
+        One stage of the recruitment: a Clarabel interior-point solve, or a certified fast
+        path: the simplex of the min/max level LP (`minmax-simplex`) or the dual path of the
+        min-norm stage (`min-norm-dual`).
       required:
       - side
       - name
@@ -4448,18 +4449,19 @@ components:
         iterations:
           type: integer
           format: int32
-          description: Interior-point iterations; for min-norm-dual the Newton steps.
+          description: Interior-point iterations; for minmax-simplex the pivots, for min-norm-dual the Newton steps.
           minimum: 0
         name:
           type: string
-          description: e.g. minmax-lp, min-norm-dual, min-norm-soc, lex-level-2, elastic-feasibility.
+          description: e.g. minmax-simplex, minmax-lp, min-norm-dual, min-norm-soc, lex-level-2, elastic-feasibility.
         side:
           $ref: '#/components/schemas/Side'
         status:
           type: string
           description: |-
-            Clarabel's status (e.g. Solved); for min-norm-dual `Certified` (the answer passed
-            the KKT checks and ends the solve) or `NotCertified: <why>` (min-norm-soc follows).
+            Clarabel's status (e.g. Solved); for minmax-simplex and min-norm-dual `Certified`
+            (the answer passed the KKT checks and stands) or `NotCertified: <why>` (Clarabel's
+            minmax-lp or min-norm-soc follows).
         time_us:
           type: integer
           format: int64

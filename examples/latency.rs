@@ -3,7 +3,8 @@
 //! `cargo run --release --example latency -- [ROUNDS] [RANDOM]` prints p50/p90/p99 per
 //! task, then the same over RANDOM (default 10,000) random one-foot braking problems
 //! (fixed seed: the study's mean subject, postures and pedal loads drawn across the
-//! study's ranges), with how often stage 2's certified dual path answered.
+//! study's ranges), with how often stage 1's certified simplex and stage 2's certified dual
+//! path answered.
 
 use legforce::model::Model;
 use legforce::tasks::{predict, PredictionRequest};
@@ -22,6 +23,7 @@ fn main() {
         }
     }
     let (mut one, mut two) = (Vec::new(), Vec::new());
+    let (mut legs, mut level_certified) = (0, 0);
     for _ in 0..rounds {
         for (both, r) in &requests {
             let t = Instant::now();
@@ -30,17 +32,21 @@ fn main() {
             let out = predict(&model, &req).expect("the study's trials solve");
             std::hint::black_box(serde_json::to_string(&out).unwrap());
             let us = t.elapsed().as_secs_f64() * 1e6;
+            let (l, c) = level_stages(out.solver.stages.iter().map(|s| (s.name.as_str(), s.status.as_str())));
+            (legs, level_certified) = (legs + l, level_certified + c);
             if *both { two.push(us) } else { one.push(us) }
         }
     }
     for (name, v) in [("one_foot_braking (1 leg)", one), ("two_foot_bracing (2 legs)", two)] {
         report(name, v);
     }
+    println!("stage 1 answered by the certified simplex: {level_certified} of {legs} stage-1 solves");
 
     let count: usize = std::env::args().nth(2).and_then(|a| a.parse().ok()).unwrap_or(10_000);
     let mut rng = legforce::util::SplitMix64::new(0x5eed);
     let mut uniform = |lo: f64, hi: f64| rng.uniform(lo, hi);
     let (mut times, mut certified) = (Vec::new(), 0);
+    let (mut legs, mut level_certified) = (0, 0);
     for _ in 0..count {
         let r = serde_json::json!({
             "subject": {"mass_kg": 74.4, "stature_cm": 178.4, "hip_to_hip_cm": 16.7, "femur_cm": 42.8, "leg_cm": 41.2},
@@ -56,9 +62,19 @@ fn main() {
         std::hint::black_box(serde_json::to_string(&out).unwrap());
         times.push(t.elapsed().as_secs_f64() * 1e6);
         certified += out.solver.stages.iter().any(|s| s.name == "min-norm-dual" && s.status == "Certified") as usize;
+        let (l, c) = level_stages(out.solver.stages.iter().map(|s| (s.name.as_str(), s.status.as_str())));
+        (legs, level_certified) = (legs + l, level_certified + c);
     }
     report(&format!("{count} random one-foot braking problems"), times);
     println!("stage 2 answered by the certified dual path: {certified} of {count}");
+    println!("stage 1 answered by the certified simplex: {level_certified} of {legs} stage-1 solves");
+}
+
+/// Stage-1 solves of a prediction (each starts with the simplex; a leg reusing the other
+/// leg's answer has none) and how many of them the certified simplex answered.
+fn level_stages<'a>(stages: impl Iterator<Item = (&'a str, &'a str)>) -> (usize, usize) {
+    let simplex: Vec<&str> = stages.filter(|s| s.0 == "minmax-simplex").map(|s| s.1).collect();
+    (simplex.len(), simplex.iter().filter(|&&s| s == "Certified").count())
 }
 
 fn report(name: &str, mut v: Vec<f64>) {

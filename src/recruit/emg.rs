@@ -25,7 +25,7 @@
 //!   and polynomial objectives.
 
 use super::conic::{ConicModel, Outcome, RowTag};
-use super::minmax::{activations_of, cap, failed_status, level_lp};
+use super::minmax::{activations_of, cap, failed_status, level_lp, stage_one, StageOne};
 use super::problem::{ProblemError, RecruitmentProblem};
 use super::scaling;
 use super::settings::RecruitSettings;
@@ -193,15 +193,15 @@ pub fn track(p: &RecruitmentProblem, targets: &[(usize, f64)], slack: f64, setti
             return Ok((assemble(p, settings, run, start), None));
         }
     };
-    let free = vec![true; n];
-    let (m0, lp, _) = level_lp(&sc, &sc.upper, &[], &free, settings, "minmax-lp");
-    let mut stages = vec![lp.info.clone()];
-    if lp.outcome() != Outcome::Solved {
-        let status = failed_status(p, &m0, &lp);
-        let run = Run { activations: activations_of(&lp, n), contacts: m0.contact_values(&lp), status, stages, levels: vec![], polished: false, fallback: None, level_groups: vec![] };
-        return Ok((assemble(p, settings, run, start), None));
-    }
-    let beta = lp.x[n].max(0.0);
+    let mut stages = Vec::new();
+    let (beta, point, point_contacts) = match stage_one(&sc, settings, &mut stages) {
+        StageOne::Solved { beta, point, contacts } => (beta, point, contacts),
+        StageOne::Failed(m0, lp) => {
+            let status = failed_status(p, &m0, &lp);
+            let run = Run { activations: activations_of(&lp, n), contacts: m0.contact_values(&lp), status, stages, levels: vec![], polished: false, fallback: None, level_groups: vec![] };
+            return Ok((assemble(p, settings, run, start), None));
+        }
+    };
     let track_cap = cap(beta * slack, settings);
     let ub: Vec<f64> = sc.upper.iter().map(|&u| u.min(track_cap)).collect();
     let k = targets.len();
@@ -226,7 +226,7 @@ pub fn track(p: &RecruitmentProblem, targets: &[(usize, f64)], slack: f64, setti
             RecruitStatus::Infeasible { reason } => RecruitStatus::NumericalError { detail: format!("the tracking stage reported infeasible after a solved min/max LP: {reason}") },
             st => st,
         };
-        let run = Run { activations: activations_of(&lp, n), contacts: m0.contact_values(&lp), status, stages, levels: vec![beta], polished: false, fallback: None, level_groups: vec![] };
+        let run = Run { activations: point, contacts: point_contacts, status, stages, levels: vec![beta], polished: false, fallback: None, level_groups: vec![] };
         return Ok((assemble(p, settings, run, start), None));
     }
     let dist = out2.x[t].max(0.0);

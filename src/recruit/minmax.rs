@@ -201,27 +201,42 @@ fn simplex_level(sc: &Scaled, settings: &RecruitSettings, stages: &mut Vec<Stage
     }
 }
 
+/// Stage 1's answer: the level with its point and contact variables (scaled units, if
+/// the problem has contacts), or the Clarabel model and outcome that did not solve.
+pub(crate) enum StageOne {
+    Solved { beta: f64, point: Option<Vec<f64>>, contacts: Option<Vec<f64>> },
+    Failed(ConicModel, StageOutcome),
+}
+
+/// Stage 1, the min/max level LP over every muscle: the certified simplex first, Clarabel
+/// when it is off or declines.
+pub(crate) fn stage_one(sc: &Scaled, settings: &RecruitSettings, stages: &mut Vec<StageInfo>) -> StageOne {
+    if let Some(level) = simplex_level(sc, settings, stages) {
+        return StageOne::Solved { beta: level.beta, point: Some(level.activations), contacts: (sc.n_contact() > 0).then_some(level.contacts) };
+    }
+    let free = vec![true; sc.n];
+    let (model, lp, _) = level_lp(sc, &sc.upper, &[], &free, settings, "minmax-lp");
+    stages.push(lp.info.clone());
+    if lp.outcome() != Outcome::Solved {
+        return StageOne::Failed(model, lp);
+    }
+    StageOne::Solved { beta: lp.x[sc.n].max(0.0), point: activations_of(&lp, sc.n), contacts: model.contact_values(&lp) }
+}
+
 /// Min/max followed by the min-norm stage.
 pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings) -> Run {
     let n = sc.n;
     let mut stages = Vec::new();
-    // Stage 1's level, and its point (kept if stage 2 fails) with its contact variables.
-    let (beta, point, point_contacts) = match simplex_level(sc, settings, &mut stages) {
-        Some(level) => (level.beta, Some(level.activations), (sc.n_contact() > 0).then_some(level.contacts)),
-        None => {
-            let free = vec![true; n];
-            let (model, lp, _) = level_lp(sc, &sc.upper, &[], &free, settings, "minmax-lp");
-            stages.push(lp.info.clone());
-            if lp.outcome() != Outcome::Solved {
-                let mut status = failed_status(p, &model, &lp);
-                if !matches!(status, RecruitStatus::Infeasible { .. }) {
-                    if let Some(s) = elastic_status(p, sc, &sc.upper, settings, &mut stages) {
-                        status = s;
-                    }
+    let (beta, point, point_contacts) = match stage_one(sc, settings, &mut stages) {
+        StageOne::Solved { beta, point, contacts } => (beta, point, contacts),
+        StageOne::Failed(model, lp) => {
+            let mut status = failed_status(p, &model, &lp);
+            if !matches!(status, RecruitStatus::Infeasible { .. }) {
+                if let Some(s) = elastic_status(p, sc, &sc.upper, settings, &mut stages) {
+                    status = s;
                 }
-                return Run { activations: activations_of(&lp, n), contacts: model.contact_values(&lp), status, stages, levels: vec![], polished: false, fallback: None, level_groups: vec![] };
             }
-            (lp.x[n].max(0.0), activations_of(&lp, n), model.contact_values(&lp))
+            return Run { activations: activations_of(&lp, n), contacts: model.contact_values(&lp), status, stages, levels: vec![], polished: false, fallback: None, level_groups: vec![] };
         }
     };
     let c = cap(beta, settings);

@@ -4,8 +4,10 @@
 //! (N), optional activation bounds and free supports `S`, find activations
 //! `a = f / N` with `C f + S s = d` by one of the [`Criterion`]s. Every solve is one
 //! or more Clarabel interior-point solves on a row-scaled system in activations
-//! (see `scaling.rs`); the answer is clamped to the bounds, the supports are
-//! recovered by least squares and the residual is checked (`solution.rs`).
+//! (see `scaling.rs`), except where a certified fast path answers first (min/max: the
+//! level LP by `simplex.rs`, the min-norm stage by `dual.rs`; each returns only with a
+//! KKT certificate, else Clarabel solves the stage); the answer is clamped to the bounds,
+//! the supports are recovered by least squares and the residual is checked (`solution.rs`).
 //!
 //! No I/O, no geometry, no panics on numerical trouble: malformed input is a
 //! [`ProblemError`]; everything else is a [`RecruitStatus`] in the [`Recruitment`].

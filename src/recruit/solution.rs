@@ -48,11 +48,11 @@ impl RecruitStatus {
 /// One interior-point solve.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StageInfo {
-    /// Stage name, e.g. `minmax-lp`, `min-norm-dual`, `min-norm-soc`, `lex-level-2`, `lex-verify`.
+    /// Stage name, e.g. `minmax-simplex`, `minmax-lp`, `min-norm-dual`, `min-norm-soc`, `lex-level-2`, `lex-verify`.
     pub name: String,
-    /// Clarabel's status, e.g. `Solved`; for `min-norm-dual` `Certified` or `NotCertified: <why>`.
+    /// Clarabel's status, e.g. `Solved`; for `minmax-simplex` and `min-norm-dual` `Certified` or `NotCertified: <why>`.
     pub status: String,
-    /// Interior-point iterations (count).
+    /// Interior-point iterations (count); simplex pivots, dual Newton steps.
     pub iterations: u32,
     /// Setup plus solve wall time, microseconds.
     pub time_us: u64,

@@ -166,17 +166,19 @@ pub struct MuscleForce {
     pub mass_kg: f64,
 }
 
-/// One stage of the recruitment: a Clarabel interior-point solve, or the certified
-/// dual path of the min-norm stage (`min-norm-dual`).
+/// One stage of the recruitment: a Clarabel interior-point solve, or a certified fast
+/// path: the simplex of the min/max level LP (`minmax-simplex`) or the dual path of the
+/// min-norm stage (`min-norm-dual`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
 pub struct SolverStage {
     pub side: Side,
-    /// e.g. minmax-lp, min-norm-dual, min-norm-soc, lex-level-2, elastic-feasibility.
+    /// e.g. minmax-simplex, minmax-lp, min-norm-dual, min-norm-soc, lex-level-2, elastic-feasibility.
     pub name: String,
-    /// Clarabel's status (e.g. Solved); for min-norm-dual `Certified` (the answer passed
-    /// the KKT checks and ends the solve) or `NotCertified: <why>` (min-norm-soc follows).
+    /// Clarabel's status (e.g. Solved); for minmax-simplex and min-norm-dual `Certified`
+    /// (the answer passed the KKT checks and stands) or `NotCertified: <why>` (Clarabel's
+    /// minmax-lp or min-norm-soc follows).
     pub status: String,
-    /// Interior-point iterations; for min-norm-dual the Newton steps.
+    /// Interior-point iterations; for minmax-simplex the pivots, for min-norm-dual the Newton steps.
     pub iterations: u32,
     /// Setup plus solve time, microseconds.
     pub time_us: u64,

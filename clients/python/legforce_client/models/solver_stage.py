@@ -13,15 +13,17 @@ T = TypeVar("T", bound="SolverStage")
 
 @_attrs_define
 class SolverStage:
-    """One stage of the recruitment: a Clarabel interior-point solve, or the certified
-    dual path of the min-norm stage (`min-norm-dual`).
+    """One stage of the recruitment: a Clarabel interior-point solve, or a certified fast
+    path: the simplex of the min/max level LP (`minmax-simplex`) or the dual path of the
+    min-norm stage (`min-norm-dual`).
 
         Attributes:
-            iterations (int): Interior-point iterations; for min-norm-dual the Newton steps.
-            name (str): e.g. minmax-lp, min-norm-dual, min-norm-soc, lex-level-2, elastic-feasibility.
+            iterations (int): Interior-point iterations; for minmax-simplex the pivots, for min-norm-dual the Newton steps.
+            name (str): e.g. minmax-simplex, minmax-lp, min-norm-dual, min-norm-soc, lex-level-2, elastic-feasibility.
             side (Side): A leg.
-            status (str): Clarabel's status (e.g. Solved); for min-norm-dual `Certified` (the answer passed
-                the KKT checks and ends the solve) or `NotCertified: <why>` (min-norm-soc follows).
+            status (str): Clarabel's status (e.g. Solved); for minmax-simplex and min-norm-dual `Certified`
+                (the answer passed the KKT checks and stands) or `NotCertified: <why>` (Clarabel's
+                minmax-lp or min-norm-soc follows).
             time_us (int): Setup plus solve time, microseconds.
     """
 
