@@ -6,7 +6,7 @@ mod common;
 
 use common::{leg_problem, two_leg_problem, Rng, Spec};
 use criterion::{criterion_group, criterion_main, Criterion as Bench};
-use legforce::recruit::{solve, Criterion, RecruitSettings, RecruitmentProblem};
+use legforce::recruit::{certified_minmax_level, solve, Criterion, RecruitSettings, RecruitmentProblem};
 use std::hint::black_box;
 
 const CRITERIA: [(&str, Criterion); 4] = [
@@ -36,6 +36,13 @@ fn bench(c: &mut Bench) {
             b.iter(|| (solve(black_box(&l), &settings).unwrap(), solve(black_box(&r), &settings).unwrap()))
         });
     }
+    // Stage 1 alone: the certified simplex of the min/max level LP (with the reduction
+    // to the scaled system), and the same LP by Clarabel inside a whole min/max solve with
+    // the simplex off, for comparison with `minmax/one_leg_6x35`.
+    assert!(certified_minmax_level(&leg).unwrap().is_ok(), "the bench problem certifies");
+    g.bench_function("stage1_simplex/one_leg_6x35", |b| b.iter(|| certified_minmax_level(black_box(&leg)).unwrap()));
+    let clarabel = RecruitSettings { lp_fast_path: false, ..RecruitSettings::default() };
+    g.bench_function("minmax_stage1_clarabel/one_leg_6x35", |b| b.iter(|| solve(black_box(&leg), &clarabel).unwrap()));
     g.finish();
 }
 

@@ -271,7 +271,9 @@ fn status_displays_and_serializes_by_name() {
 
 #[test]
 fn iteration_cap_is_respected() {
-    let s = RecruitSettings { max_iter: 2, ..RecruitSettings::default() };
+    // (the cap is the interior point's: with stage 1's certified simplex on, no Clarabel
+    // solve runs on this problem at all)
+    let s = RecruitSettings { max_iter: 2, lp_fast_path: false, ..RecruitSettings::default() };
     let r = solve(&two_agonists(30.0), &s).unwrap();
     assert_eq!(r.status, RecruitStatus::MaxIterations);
     assert!(r.iterations <= 2 * r.stages.len() as u32);

@@ -186,3 +186,32 @@ fn the_simplex_level_equals_the_oracle_and_clarabel_on_twenty_thousand_problems(
     }
     assert!(certified >= 2 * n * 8 / 10 || n < 10_000, "too few certified: {certified}");
 }
+
+/// Closed cases of the simplex alone (`certified_minmax_level`): the level of two agonists,
+/// a lower bound that sets the level by itself, and the refusals (infeasible, friction).
+#[test]
+fn the_simplex_alone_on_closed_cases_and_refusals() {
+    use legforce::recruit::certified_minmax_level;
+    use nalgebra::{dmatrix, dvector, DMatrix};
+    // 50 a1 + 60 a2 = 30 -> beta = 30 / 110
+    let p = RecruitmentProblem::new(dmatrix![0.05, 0.03], dvector![30.0], dvector![1000.0, 2000.0]);
+    let beta = certified_minmax_level(&p).unwrap().unwrap();
+    assert!((beta - 30.0 / 110.0).abs() <= 1e-15, "{beta}");
+    // a lower bound of 0.5 on the second muscle: it alone gives 60 x 0.5 = 30 N m, so the
+    // level is the bound and the first muscle stays at 0
+    let q = p.clone().with_bounds(Some(dvector![0.0, 0.5]), None);
+    assert_eq!(certified_minmax_level(&q).unwrap(), Ok(0.5));
+    // both muscles capped below what the demand needs: declined (Clarabel explains it)
+    let r = p.clone().with_bounds(None, Some(dvector![0.1, 0.1]));
+    let why = certified_minmax_level(&r).unwrap().unwrap_err();
+    assert!(why.contains("phase 1"), "{why}");
+    assert!(matches!(solve(&r, &RecruitSettings::default()).unwrap().status, RecruitStatus::Infeasible { .. }));
+    // a seat with friction is a cone: declined with the reason
+    let mut s = p.clone();
+    s.contacts = vec![Contact { directions: DMatrix::from_row_slice(1, 3, &[0.1, 0.05, 0.0]), friction: 0.5 }];
+    let why = certified_minmax_level(&s).unwrap().unwrap_err();
+    assert!(why.contains("friction"), "{why}");
+    let r = solve(&s, &RecruitSettings::default()).unwrap();
+    assert!(r.stages[0].status.starts_with("NotCertified: a contact with friction"), "{:?}", r.stages[0]);
+    assert_eq!(r.stages[1].name, "minmax-lp");
+}

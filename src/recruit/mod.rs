@@ -32,6 +32,15 @@ pub use solution::{RecruitStatus, Recruitment, StageInfo};
 
 use std::time::Instant;
 
+/// The min/max level `beta*` of `p` (the least largest activation, stage 1 of
+/// [`Criterion::MinMax`]) by the certified simplex alone: no stage 2, no Clarabel.
+/// `Ok(Err(why))` when the simplex cannot certify it (infeasible problems included);
+/// [`solve`] then has Clarabel solve the stage. For benchmarks and cross-checks.
+pub fn certified_minmax_level(p: &RecruitmentProblem) -> Result<Result<f64, String>, ProblemError> {
+    p.validate()?;
+    Ok(scaling::reduce(p).and_then(|sc| simplex::level(&sc, &sc.upper, &vec![true; sc.n]).map(|l| l.beta)))
+}
+
 /// Solve a recruitment problem.
 ///
 /// `Err` only for malformed input or settings; numerical outcomes (including

@@ -124,11 +124,14 @@ struct Lu {
     m: usize,
     f: Vec<f64>,
     perm: Vec<usize>,
+    /// `1 / U_kk` (a division per row costs more than the rest of a 6 x 6 solve).
+    inv: Vec<f64>,
 }
 
 impl Lu {
     fn new(mut f: Vec<f64>, m: usize) -> Option<Lu> {
         let mut perm: Vec<usize> = (0..m).collect();
+        let mut inv = vec![0.0; m];
         let scale = f.iter().fold(0.0f64, |s, v| s.max(v.abs()));
         if !(scale > 0.0 && scale.is_finite()) {
             return None;
@@ -150,34 +153,33 @@ impl Lu {
                 }
                 perm.swap(k, p);
             }
-            let d = f[k * m + k];
-            for r in k + 1..m {
-                let l = f[r * m + k] / d;
-                f[r * m + k] = l;
+            inv[k] = 1.0 / f[k * m + k];
+            let (top, rest) = f.split_at_mut((k + 1) * m);
+            let pivot_row = &top[k * m..];
+            for row in rest.chunks_exact_mut(m) {
+                let l = row[k] * inv[k];
+                row[k] = l;
                 if l != 0.0 {
                     for c in k + 1..m {
-                        f[r * m + c] -= l * f[k * m + c];
+                        row[c] -= l * pivot_row[c];
                     }
                 }
             }
         }
-        Some(Lu { m, f, perm })
+        Some(Lu { m, f, perm, inv })
     }
 
     /// `M x = b`.
     fn solve(&self, b: &[f64]) -> Vec<f64> {
         let m = self.m;
         let mut x: Vec<f64> = self.perm.iter().map(|&p| b[p]).collect();
-        for r in 0..m {
-            for c in 0..r {
-                x[r] -= self.f[r * m + c] * x[c];
-            }
+        for (r, row) in self.f.chunks_exact(m).enumerate() {
+            let s: f64 = row[..r].iter().zip(&x[..r]).map(|(l, v)| l * v).sum();
+            x[r] -= s;
         }
-        for r in (0..m).rev() {
-            for c in r + 1..m {
-                x[r] -= self.f[r * m + c] * x[c];
-            }
-            x[r] /= self.f[r * m + r];
+        for (r, row) in self.f.chunks_exact(m).enumerate().rev() {
+            let s: f64 = row[r + 1..].iter().zip(&x[r + 1..]).map(|(u, v)| u * v).sum();
+            x[r] = (x[r] - s) * self.inv[r];
         }
         x
     }
@@ -186,15 +188,19 @@ impl Lu {
     fn solve_t(&self, c: &[f64]) -> Vec<f64> {
         let m = self.m;
         let mut w = c.to_vec();
-        for r in 0..m {
-            for k in 0..r {
-                w[r] -= self.f[k * m + r] * w[k];
+        // U' w = c, column by column of U' (rows of U): forward substitution
+        for (r, row) in self.f.chunks_exact(m).enumerate() {
+            let wr = w[r] * self.inv[r];
+            w[r] = wr;
+            for (k, u) in row.iter().enumerate().skip(r + 1) {
+                w[k] -= u * wr;
             }
-            w[r] /= self.f[r * m + r];
         }
-        for r in (0..m).rev() {
-            for k in r + 1..m {
-                w[r] -= self.f[k * m + r] * w[k];
+        // L' v = w: backward, L unit lower
+        for (r, row) in self.f.chunks_exact(m).enumerate().rev() {
+            let vr = w[r];
+            for (k, l) in row[..r].iter().enumerate() {
+                w[k] -= l * vr;
             }
         }
         let mut y = vec![0.0; m];
@@ -227,6 +233,8 @@ struct Point {
     beta: f64,
     /// Position of beta in the basis.
     beta_pos: Option<usize>,
+    /// Beta's column: the sum of the tied muscles' columns.
+    tie: Vec<f64>,
 }
 
 impl<'a> Walk<'a> {
@@ -250,23 +258,27 @@ impl<'a> Walk<'a> {
         }
     }
 
+    /// Column i of A (A is column-major).
+    fn mus_col(&self, i: usize) -> &[f64] {
+        let m = self.sc.a.nrows();
+        &self.sc.a.as_slice()[i * m..(i + 1) * m]
+    }
+
+    /// The column of contact variable k.
+    fn con_col(&self, k: usize) -> &[f64] {
+        let m = self.sc.g.nrows();
+        &self.sc.g.as_slice()[self.con[k] * m..(self.con[k] + 1) * m]
+    }
+
     fn add_column(&self, col: Col, scale: f64, out: &mut [f64]) {
-        let m = out.len();
+        let axpy = |v: &[f64], out: &mut [f64]| out.iter_mut().zip(v).for_each(|(o, x)| *o += scale * x);
         match col {
-            Col::Mus(i) => {
-                for r in 0..m {
-                    out[r] += scale * self.sc.a[(r, i)];
-                }
-            }
-            Col::Con(k) => {
-                for r in 0..m {
-                    out[r] += scale * self.sc.g[(r, self.con[k])];
-                }
-            }
+            Col::Mus(i) => axpy(self.mus_col(i), out),
+            Col::Con(k) => axpy(self.con_col(k), out),
             Col::Beta => {
                 for i in 0..self.sc.n {
                     if self.mus[i] == Mus::Tie {
-                        self.add_column(Col::Mus(i), scale, out);
+                        axpy(self.mus_col(i), out);
                     }
                 }
             }
@@ -283,9 +295,20 @@ impl<'a> Walk<'a> {
     /// Factor the basis and solve for the basic values.
     fn point(&self) -> Option<Point> {
         let m = self.sc.a.nrows();
+        let tie = self.column(Col::Beta);
         let mut f = vec![0.0; m * m];
+        let mut v = vec![0.0; m];
         for (c, &col) in self.basis.iter().enumerate() {
-            let v = self.column(col);
+            let v: &[f64] = match col {
+                Col::Beta => &tie,
+                Col::Mus(i) => self.mus_col(i),
+                Col::Con(k) => self.con_col(k),
+                Col::Art(..) => {
+                    v.iter_mut().for_each(|x| *x = 0.0);
+                    self.add_column(col, 1.0, &mut v);
+                    &v
+                }
+            };
             for r in 0..m {
                 f[r * m + c] = v[r];
             }
@@ -297,7 +320,12 @@ impl<'a> Walk<'a> {
                 Mus::Bas => {}
                 Mus::Tie if self.beta == Beta::Basic => {}
                 Mus::Tie => self.add_column(Col::Mus(i), -self.held_beta(), &mut rhs),
-                _ => self.add_column(Col::Mus(i), -self.bound_value(i), &mut rhs),
+                _ => {
+                    let value = self.bound_value(i);
+                    if value != 0.0 {
+                        self.add_column(Col::Mus(i), -value, &mut rhs);
+                    }
+                }
             }
         }
         let x = lu.solve(&rhs);
@@ -306,7 +334,7 @@ impl<'a> Walk<'a> {
         }
         let beta_pos = self.basis.iter().position(|&c| c == Col::Beta);
         let beta = beta_pos.map_or_else(|| self.held_beta(), |p| x[p]);
-        Some(Point { lu, x, beta, beta_pos })
+        Some(Point { lu, x, beta, beta_pos, tie })
     }
 
     /// Multipliers of the equalities for basic costs `cost` and the muscles' and
@@ -314,9 +342,9 @@ impl<'a> Walk<'a> {
     fn multipliers(&self, pt: &Point, cost: impl Fn(Col) -> f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         let cb: Vec<f64> = self.basis.iter().map(|&c| cost(c)).collect();
         let lambda = pt.lu.solve_t(&cb);
-        let m = lambda.len();
-        let g: Vec<f64> = (0..self.sc.n).map(|i| (0..m).map(|r| self.sc.a[(r, i)] * lambda[r]).sum()).collect();
-        let q: Vec<f64> = self.con.iter().map(|&k| (0..m).map(|r| self.sc.g[(r, k)] * lambda[r]).sum()).collect();
+        let dot = |v: &[f64]| v.iter().zip(&lambda).map(|(x, y)| x * y).sum::<f64>();
+        let g: Vec<f64> = (0..self.sc.n).map(|i| dot(self.mus_col(i))).collect();
+        let q: Vec<f64> = (0..self.con.len()).map(|k| dot(self.con_col(k))).collect();
         (lambda, g, q)
     }
 
@@ -374,10 +402,10 @@ impl<'a> Walk<'a> {
             }
             Enter::Untie(i) => self.column(Col::Mus(i)).into_iter().map(|x| -x).collect(),
             Enter::Con(k) => self.column(Col::Con(k)),
-            Enter::BetaUp => self.column(Col::Beta),
+            Enter::BetaUp => pt.tie.clone(),
             Enter::BetaDown => {
                 let Beta::Pin(k) = self.beta else { return None };
-                let mut v = self.column(Col::Beta);
+                let mut v = pt.tie.clone();
                 self.add_column(Col::Mus(k), 1.0, &mut v);
                 v.into_iter().map(|x| -x).collect()
             }
