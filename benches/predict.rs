@@ -55,6 +55,9 @@ fn bench(c: &mut Criterion) {
     // The same with the min-norm stage left to Clarabel (the certified dual path off).
     let clarabel = RecruitSettings { dual_fast_path: false, ..RecruitSettings::default() };
     c.bench_function("stage/solve_whole_case_clarabel_stage_2", |b| b.iter(|| black_box(solve(&scaled, &case, &mut ws, &clarabel).unwrap())));
+    // And with the min/max level LP left to Clarabel (the certified simplex off).
+    let clarabel = RecruitSettings { lp_fast_path: false, ..RecruitSettings::default() };
+    c.bench_function("stage/solve_whole_case_clarabel_stage_1", |b| b.iter(|| black_box(solve(&scaled, &case, &mut ws, &clarabel).unwrap())));
 }
 
 criterion_group!(benches, bench);
