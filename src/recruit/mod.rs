@@ -4,8 +4,10 @@
 //! (N), optional activation bounds and free supports `S`, find activations
 //! `a = f / N` with `C f + S s = d` by one of the [`Criterion`]s. Every solve is one
 //! or more Clarabel interior-point solves on a row-scaled system in activations
-//! (see `scaling.rs`); the answer is clamped to the bounds, the supports are
-//! recovered by least squares and the residual is checked (`solution.rs`).
+//! (see `scaling.rs`), except where a certified fast path answers first (min/max: the
+//! level LP by `simplex.rs`, the min-norm stage by `dual.rs`; each returns only with a
+//! KKT certificate, else Clarabel solves the stage); the answer is clamped to the bounds,
+//! the supports are recovered by least squares and the residual is checked (`solution.rs`).
 //!
 //! No I/O, no geometry, no panics on numerical trouble: malformed input is a
 //! [`ProblemError`]; everything else is a [`RecruitStatus`] in the [`Recruitment`].
@@ -20,6 +22,7 @@ mod polynomial;
 mod problem;
 mod scaling;
 mod settings;
+mod simplex;
 mod solution;
 
 pub use emg::{relax_lower_bounds, track, BoundRelaxation, Tracking, RELAX_TOL};
@@ -28,6 +31,15 @@ pub use settings::RecruitSettings;
 pub use solution::{RecruitStatus, Recruitment, StageInfo};
 
 use std::time::Instant;
+
+/// The min/max level `beta*` of `p` (the least largest activation, stage 1 of
+/// [`Criterion::MinMax`]) by the certified simplex alone: no stage 2, no Clarabel.
+/// `Ok(Err(why))` when the simplex cannot certify it (infeasible problems included);
+/// [`solve`] then has Clarabel solve the stage. For benchmarks and cross-checks.
+pub fn certified_minmax_level(p: &RecruitmentProblem) -> Result<Result<f64, String>, ProblemError> {
+    p.validate()?;
+    Ok(scaling::reduce(p).and_then(|sc| simplex::level(&sc, &sc.upper, &vec![true; sc.n]).map(|l| l.beta)))
+}
 
 /// Solve a recruitment problem.
 ///
