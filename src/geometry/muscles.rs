@@ -66,15 +66,15 @@ pub fn is_active(kind: &PointKind, q: &LegPosture) -> bool {
 
 /// Length of one element and dL/dq for the six coordinates.
 ///
-/// Where both ends of a path segment ride on bodies that coordinate k moves,
-/// its rigid motion cannot change the segment's length: that term is exactly
+/// Where both ends of a path segment ride on bodies that coordinate k moves
+/// alike (the same rigid motion), it cannot change the segment's length: that term is exactly
 /// zero rather than the ~1e-17 m a cross product would leave, so a muscle
 /// has an exact zero moment arm about every joint it does not cross.
 fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture) -> (f64, [f64; N_COORD]) {
     ws.points.clear();
     ws.point_rates.clear();
     ws.local_rates.clear();
-    ws.point_masks.clear();
+    ws.point_bodies.clear();
     for p in e.path.iter().filter(|p| is_active(&p.kind, q)) {
         let frame = ws.frames[p.body.0 as usize];
         let mut local_rate = [Vector3::zeros(); N_COORD];
@@ -95,7 +95,7 @@ fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture
         let world = frame * Point3::from(local);
         ws.point_rates.push(point_rates(model, ws, p.body, &world));
         ws.local_rates.push(local_rate);
-        ws.point_masks.push(model.coordinate_mask[p.body.0 as usize]);
+        ws.point_bodies.push(p.body);
         ws.points.push(world);
     }
     let mut length = 0.0;
@@ -108,10 +108,11 @@ fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture
             continue;
         }
         let u = seg / l;
-        let shared = ws.point_masks[i] & ws.point_masks[i - 1];
+        let (a, b) = (ws.point_bodies[i - 1].0 as usize, ws.point_bodies[i].0 as usize);
+        let (ma, mb) = (model.coordinate_mask[a], model.coordinate_mask[b]);
         for k in 0..N_COORD {
             let mut rel = ws.local_rates[i][k] - ws.local_rates[i - 1][k];
-            if shared & (1 << k) == 0 {
+            if ma & mb & (1 << k) == 0 || ws.rates[a][k] != ws.rates[b][k] {
                 rel += ws.point_rates[i][k] - ws.point_rates[i - 1][k];
             }
             dl[k] += u.dot(&rel);

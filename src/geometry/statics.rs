@@ -40,7 +40,7 @@ pub fn generalized_forces(model: &Model, ws: &Workspace, side: Side, loads: &[Lo
         let rates = point_rates(model, ws, body, &p_world);
         for k in 0..N_COORD {
             if mask & (1 << k) != 0 {
-                q[k] += rates[k].dot(f) + ws.axes[k].dot(m);
+                q[k] += rates[k].dot(f) + ws.rates[body.0 as usize][k].omega.dot(m);
             }
         }
     };
@@ -78,7 +78,7 @@ const ANKLE: usize = 4; // ankle_angle: talus, calcaneus, toes
 /// Returns (all forces, muscle tension alone). `forces_n` are the muscle
 /// forces of `side` in Table A1 order. Requires `forward_kinematics` for `side`.
 pub fn joint_reactions(model: &Model, ws: &Workspace, side: Side, q: &super::LegPosture, loads: &[Load], with_gravity: bool, forces_n: &[f64]) -> (JointReactions, JointReactions) {
-    let inside = |b: BodyId, k: usize| model.coordinate_mask[b.0 as usize] & (1 << k) != 0;
+    let inside = |b: BodyId, k: usize| model.distal_mask[b.0 as usize] & (1 << k) != 0;
     let mut external = [Vector3::zeros(); 3];
     let mut muscular = [Vector3::zeros(); 3];
     for (j, k) in [HIP, KNEE, ANKLE].into_iter().enumerate() {

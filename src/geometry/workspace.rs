@@ -3,6 +3,21 @@
 use crate::model::{Model, N_COORD};
 use nalgebra::{DMatrix, Isometry3, Point3, Vector3};
 
+/// A rigid body's velocity per unit coordinate rate: a point p moves at
+/// `omega × (p - centre) + translation` (world frame, per radian).
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+pub struct BodyRate {
+    pub omega: Vector3<f64>,
+    pub centre: Point3<f64>,
+    pub translation: Vector3<f64>,
+}
+
+impl BodyRate {
+    pub fn at(&self, p: &Point3<f64>) -> Vector3<f64> {
+        self.omega.cross(&(p - self.centre)) + self.translation
+    }
+}
+
 /// Per-call buffers. Create one per thread with [`Workspace::new`].
 #[derive(Clone, Debug)]
 pub struct Workspace {
@@ -15,12 +30,16 @@ pub struct Workspace {
     /// Per leg coordinate: world velocity of the joint centres it translates
     /// (the knee's coupled translation), m/rad; zero elsewhere.
     pub translation_rates: [Vector3<f64>; N_COORD],
+    /// Per body, per leg coordinate: how the body moves per unit rate of the
+    /// coordinate (zero where it does not). Bodies a coupler drives (the patella)
+    /// move differently from the chain below the joint that owns the coordinate.
+    pub rates: Vec<[BodyRate; N_COORD]>,
     /// Side the kinematic quantities above belong to.
     pub side: Option<crate::model::Side>,
     pub(crate) points: Vec<Point3<f64>>,
     pub(crate) point_rates: Vec<[Vector3<f64>; N_COORD]>,
     pub(crate) local_rates: Vec<[Vector3<f64>; N_COORD]>,
-    pub(crate) point_masks: Vec<u8>,
+    pub(crate) point_bodies: Vec<crate::model::BodyId>,
     /// Muscle lengths of the last `muscle_geometry` call, m (Table A1 order).
     pub lengths: Vec<f64>,
     /// Moment arms of the last call, n_muscles x 6, m (OpenSim signs, r = -dL/dq).
@@ -41,11 +60,12 @@ impl Workspace {
             axes: [Vector3::zeros(); N_COORD],
             centres: [Point3::origin(); N_COORD],
             translation_rates: [Vector3::zeros(); N_COORD],
+            rates: vec![[BodyRate::default(); N_COORD]; model.bodies.len()],
             side: None,
             points: Vec::with_capacity(n_points),
             point_rates: Vec::with_capacity(n_points),
             local_rates: Vec::with_capacity(n_points),
-            point_masks: Vec::with_capacity(n_points),
+            point_bodies: Vec::with_capacity(n_points),
             lengths: vec![0.0; n],
             moment_arms: DMatrix::zeros(n, N_COORD),
         }

@@ -19,6 +19,12 @@ pub enum Function {
     SimmSpline(SimmSpline),
     /// `factor * inner(x)`: what OpenSim's scaling does to a translation function.
     Scaled { factor: f64, inner: Box<Function> },
+    /// OpenSim `PolynomialFunction`: coefficients from the highest power down.
+    Polynomial { coefficients: Vec<f64> },
+    /// `outer(inner(x))`: a function of a coordinate that a CoordinateCouplerConstraint
+    /// drives (`inner`, the coupler function of the independent coordinate), so the
+    /// chain rule carries the coupling into every moment arm.
+    Composed { outer: Box<Function>, inner: Box<Function> },
 }
 
 impl Function {
@@ -28,6 +34,8 @@ impl Function {
             Function::Linear { slope, intercept } => slope * x + intercept,
             Function::SimmSpline(s) => s.value(x),
             Function::Scaled { factor, inner } => factor * inner.value(x),
+            Function::Polynomial { coefficients } => coefficients.iter().fold(0.0, |acc, c| acc * x + c),
+            Function::Composed { outer, inner } => outer.value(inner.value(x)),
         }
     }
 
@@ -38,6 +46,11 @@ impl Function {
             Function::Linear { slope, .. } => *slope,
             Function::SimmSpline(s) => s.derivative(x),
             Function::Scaled { factor, inner } => factor * inner.derivative(x),
+            Function::Polynomial { coefficients } => {
+                let n = coefficients.len();
+                coefficients[..n.saturating_sub(1)].iter().enumerate().fold(0.0, |acc, (i, c)| acc * x + c * (n - 1 - i) as f64)
+            }
+            Function::Composed { outer, inner } => outer.derivative(inner.value(x)) * inner.derivative(x),
         }
     }
 
@@ -48,6 +61,8 @@ impl Function {
             Function::Linear { slope, .. } => *slope == 0.0,
             Function::SimmSpline(_) => false,
             Function::Scaled { inner, .. } => inner.is_constant(),
+            Function::Polynomial { coefficients } => coefficients.len() <= 1 || coefficients[..coefficients.len() - 1].iter().all(|c| *c == 0.0),
+            Function::Composed { outer, inner } => outer.is_constant() || inner.is_constant(),
         }
     }
 
@@ -268,6 +283,19 @@ mod tests {
         }
         let slope = s.derivative(-2.2);
         assert!((s.value(-2.5) - s.value(-2.2) - slope * (-0.3)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn polynomial_and_composition_follow_the_chain_rule() {
+        // 2x^3 - x + 0.5, highest power first as OpenSim writes it.
+        let p = Function::Polynomial { coefficients: vec![2.0, 0.0, -1.0, 0.5] };
+        assert_eq!(p.value(2.0), 16.0 - 2.0 + 0.5);
+        assert_eq!(p.derivative(2.0), 24.0 - 1.0);
+        assert!(Function::Polynomial { coefficients: vec![0.0, 3.0] }.is_constant());
+        let c = Function::Composed { outer: Box::new(p.clone()), inner: Box::new(Function::Linear { slope: 0.5, intercept: 1.0 }) };
+        let x = 0.7;
+        assert!((c.value(x) - p.value(0.5 * x + 1.0)).abs() < 1e-15);
+        assert!((c.derivative(x) - 0.5 * p.derivative(0.5 * x + 1.0)).abs() < 1e-15);
     }
 
     #[test]

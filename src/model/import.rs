@@ -2,7 +2,7 @@
 //! become the project's model directory (model.urdf, muscles.json, NOTICE).
 
 use super::function::Function;
-use super::osim::{OsimError, OsimJoint, OsimModel, OsimPointKind};
+use super::osim::{Coupler, OffsetFrame, OsimError, OsimJoint, OsimModel, OsimPointKind, TransformAxis};
 use super::sidecar::*;
 use super::{Group, Side};
 use nalgebra::{Isometry3, Rotation3, Translation3, UnitQuaternion, Vector3};
@@ -37,8 +37,19 @@ pub struct MuscleMap {
     pub leg_coordinates: Vec<String>,
     pub fixed_joints: Vec<String>,
     pub excluded_elements: Vec<String>,
+    /// Leg coordinates the model locks but the study's leg moves: imported free (and noted).
+    #[serde(default)]
+    pub unlocked_coordinates: Vec<String>,
+    /// A generic map: every muscle of the leg (a path on the root and leg bodies
+    /// only), each its own name, with the model's own strength; `muscles` stays empty.
+    #[serde(default)]
+    pub all_muscles: bool,
     pub muscles: Vec<MapMuscle>,
 }
+
+/// PCSA of a generic map's muscle: its maximum isometric force over this
+/// specific tension, 60 N/cm^2 (the value Rajagopal et al. 2016 used).
+pub const SPECIFIC_TENSION_N_PER_CM2: f64 = 60.0;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -83,13 +94,20 @@ const GAIT2392: &str = "3DGaitModel2392";
 
 /// The credit of an imported model other than gait2392: its own name, file,
 /// hash and `<credits>`.
-fn credit_for(osim: &OsimModel, source: &Source) -> String {
+fn credit_for(osim: &OsimModel, source: &Source, generic: bool) -> String {
     if osim.name == GAIT2392 {
         return CC_BY_CREDIT.to_string();
     }
+    let name = if osim.name.is_empty() { "(unnamed)" } else { &osim.name };
+    if generic {
+        return format!(
+            "Musculoskeletal model derived from the OpenSim model {name} (file {}, SHA-256 {}); its authors' credits and licence are those of the source model (its <credits>, quoted in the NOTICE). Changes: converted to URDF plus a JSON sidecar by legforce import-osim with a generic muscle map (SHA-256 {}): every muscle of each leg under its own name, with the model's own maximum isometric force and pennation, PCSA = force / {SPECIFIC_TENSION_N_PER_CM2} N/cm^2. Muscle geometry as in the source model.",
+            source.osim_model, source.osim_sha256, source.map_sha256
+        );
+    }
     format!(
         "Musculoskeletal model derived from the OpenSim model {} (file {}, SHA-256 {}); its authors' credits and licence are those of the source model (its <credits>, quoted in the NOTICE). Changes: converted to URDF plus a JSON sidecar by legforce import-osim; muscle strengths replaced by Delp (1990) values (dissertation Table A1) through the muscle map (SHA-256 {}); 35 muscles per leg kept. Muscle geometry as in the source model; Delp S.L., Loan J.P., Hoy M.G., Zajac F.E., Topp E.L., Rosen J.M. (1990) for the strengths.",
-        if osim.name.is_empty() { "(unnamed)" } else { &osim.name },
+        name,
         source.osim_model,
         source.osim_sha256,
         source.map_sha256
@@ -154,6 +172,14 @@ pub fn import(osim: &OsimModel, map: &MuscleMap, source: Source) -> Result<Impor
     // (plus, below, the bodies and coordinates of the imported muscle paths).
     let mut used_coordinates: Vec<String> = Vec::new();
     let mut used_bodies: Vec<String> = vec![root.name.clone()];
+    let mut spatial = Vec::new();
+    // Couplers that drive a coordinate from a leg coordinate are imposed through
+    // the chain rule (the dependent coordinate's functions composed with the
+    // coupler's); any other constraint on the legs is refused below, among them a
+    // coupler that would drive one of the leg's own degrees of freedom.
+    let leg_coordinate = |name: &str| Side::BOTH.iter().any(|&s| map.leg_coordinates.iter().any(|c| format!("{c}{}", suffix(map, s)) == name));
+    let couplers: Vec<&Coupler> =
+        osim.constraints.iter().filter_map(|c| c.coupler.as_ref()).filter(|c| leg_coordinate(&c.independent) && !leg_coordinate(&c.dependent)).collect();
     for side in Side::BOTH {
         let sfx = suffix(map, side);
         for body in &map.leg_bodies {
@@ -161,7 +187,12 @@ pub fn import(osim: &OsimModel, map: &MuscleMap, source: Source) -> Result<Impor
             let joint = osim.joint_to_checked(&name)?.ok_or_else(|| ImportError::Map { field: "leg_bodies".into(), reason: format!("no joint leads to body {name}") })?;
             let fixed = map.fixed_joints.iter().any(|f| format!("{f}{sfx}") == joint.name);
             for c in joint.coordinates.iter().filter(|c| c.locked) {
-                if fixed {
+                if !fixed && map.unlocked_coordinates.iter().any(|u| format!("{u}{sfx}") == c.name) {
+                    notes.push(format!(
+                        "coordinate {} is locked in the model (at {} rad); the map unlocks it (unlocked_coordinates): the study's leg moves it",
+                        c.name, c.default_rad
+                    ));
+                } else if fixed {
                     notes.push(format!(
                         "coordinate {} is locked in the model: held at its value {} rad (joint {} imported as fixed there)",
                         c.name, c.default_rad, joint.name
@@ -178,12 +209,20 @@ pub fn import(osim: &OsimModel, map: &MuscleMap, source: Source) -> Result<Impor
             }
             used_coordinates.extend(joint.coordinates.iter().map(|c| c.name.clone()));
             used_bodies.push(name.clone());
-            convert_joint(osim, joint, fixed, &mut robot, &mut coupled)?;
+            if !fixed && needs_spatial(joint, &couplers) {
+                spatial.push(convert_spatial(osim, joint, &couplers, &leg_coordinate, &mut robot)?);
+            } else {
+                convert_joint(osim, joint, fixed, &mut robot, &mut coupled)?;
+            }
         }
     }
     let mut muscles = Vec::new();
+    let generic = if map.all_muscles { generic_muscles(osim, map, &mut notes)? } else { Vec::new() };
+    if map.all_muscles != map.muscles.is_empty() {
+        return Err(ImportError::Map { field: "muscles".into(), reason: "a map lists its muscles or sets all_muscles, not both (nor neither)".into() });
+    }
     for side in Side::BOTH {
-        for m in &map.muscles {
+        for m in map.muscles.iter().chain(&generic) {
             let spec = convert_muscle(osim, map, m, side)?;
             for e in &spec.elements {
                 for p in &e.path {
@@ -195,7 +234,7 @@ pub fn import(osim: &OsimModel, map: &MuscleMap, source: Source) -> Result<Impor
             muscles.push(spec);
         }
     }
-    for c in &osim.constraints {
+    for c in osim.constraints.iter().filter(|c| !c.coupler.as_ref().is_some_and(|k| couplers.iter().any(|u| std::ptr::eq(*u, k)))) {
         let touches: Vec<&str> = c
             .coordinates
             .iter()
@@ -216,7 +255,7 @@ pub fn import(osim: &OsimModel, map: &MuscleMap, source: Source) -> Result<Impor
         }
     }
     let baseline = measure_baseline(osim, map)?;
-    let credit = credit_for(osim, &source);
+    let credit = credit_for(osim, &source, map.all_muscles);
     let sidecar = Sidecar {
         format: FORMAT.into(),
         credit: credit.clone(),
@@ -225,6 +264,8 @@ pub fn import(osim: &OsimModel, map: &MuscleMap, source: Source) -> Result<Impor
         body_mass_kg: osim.total_mass_kg(),
         baseline,
         coupled_translations: coupled,
+        spatial_joints: spatial,
+        wrap_objects: Vec::new(),
         muscles,
     };
     let body = urdf_rs::write_to_string(&robot).map_err(|e| unsupported("urdf", e.to_string()))?;
@@ -305,7 +346,8 @@ fn convert_joint(
     coupled: &mut Vec<CoupledSpec>,
 ) -> Result<(), ImportError> {
     let el = format!("joint {}", j.name);
-    if j.child.translation_m != Vector3::zeros() || j.child.orientation_xyz_rad != Vector3::zeros() {
+    let child_offset = j.child.translation_m != Vector3::zeros() || j.child.orientation_xyz_rad != Vector3::zeros();
+    if child_offset && !fixed {
         return Err(unsupported(&el, "a child offset frame other than the body frame cannot be expressed in URDF"));
     }
     let child = osim.body(&j.child.body).ok_or_else(|| unsupported(&el, format!("child body {} missing", j.child.body)))?;
@@ -341,6 +383,9 @@ fn convert_joint(
         }
         if moving_coord.is_some() {
             return Err(unsupported(&el, "a fixed joint cannot have coordinate-dependent translations"));
+        }
+        if child_offset {
+            origin *= super::urdf::frame_pose(&frame_spec(&j.child)).inverse();
         }
         first_joint_name = j.name.clone();
         robot.joints.push(urdf_joint(&j.name, urdf_rs::JointType::Fixed, pose(&origin), &j.parent.body, &child.name, None));
@@ -395,6 +440,116 @@ fn default_of(j: &OsimJoint, coord: Option<&str>) -> f64 {
     coord.and_then(|c| j.coordinates.iter().find(|x| x.name == c)).map(|c| c.default_rad).unwrap_or(0.0)
 }
 
+/// A joint the revolute URDF chain cannot carry exactly: another joint type, a
+/// child offset frame, a rotation that is not the identity of its coordinate, or
+/// a coordinate a coupler drives.
+fn needs_spatial(j: &OsimJoint, couplers: &[&Coupler]) -> bool {
+    let offset = j.child.translation_m != Vector3::zeros() || j.child.orientation_xyz_rad != Vector3::zeros();
+    let identity = |f: &Function| matches!(f, Function::Linear { slope, intercept } if *slope == 1.0 && *intercept == 0.0);
+    let rotations = j.rotations.iter().filter(|r| !is_zero_constant(&r.function));
+    let odd_rotation = rotations.clone().any(|r| r.coordinate.is_none() || !identity(&r.function));
+    let shared = {
+        let names: Vec<_> = rotations.filter_map(|r| r.coordinate.as_ref()).collect();
+        names.iter().enumerate().any(|(i, n)| names[..i].contains(n))
+    };
+    let driven = j.coordinates.iter().any(|c| couplers.iter().any(|k| k.dependent == c.name));
+    j.kind != "CustomJoint" || offset || odd_rotation || shared || driven
+}
+
+fn frame_spec(f: &OffsetFrame) -> FrameSpec {
+    let a = |v: &Vector3<f64>| [v.x, v.y, v.z];
+    FrameSpec { translation: a(&f.translation_m), orientation_xyz: a(&f.orientation_xyz_rad) }
+}
+
+/// A joint in OpenSim's own terms (the sidecar's `spatial_joints`); the URDF gets a
+/// fixed joint of the same name posed at coordinate 0.
+fn convert_spatial(osim: &OsimModel, j: &OsimJoint, couplers: &[&Coupler], leg_coordinate: &dyn Fn(&str) -> bool, robot: &mut urdf_rs::Robot) -> Result<SpatialSpec, ImportError> {
+    let el = format!("joint {}", j.name);
+    let child = osim.body(&j.child.body).ok_or_else(|| unsupported(&el, format!("child body {} missing", j.child.body)))?;
+    let axis = |ta: &TransformAxis| -> Result<Option<AxisSpec>, ImportError> {
+        if is_zero_constant(&ta.function) {
+            return Ok(None);
+        }
+        let a = [ta.axis.x, ta.axis.y, ta.axis.z];
+        let Some(name) = ta.coordinate.as_ref().filter(|_| !ta.function.is_constant()) else {
+            return Ok(Some(AxisSpec { axis: a, coordinate: None, function: Function::Constant { value: ta.function.value(0.0) } }));
+        };
+        if leg_coordinate(name) {
+            return Ok(Some(AxisSpec { axis: a, coordinate: Some(name.clone()), function: ta.function.clone() }));
+        }
+        match couplers.iter().find(|k| &k.dependent == name) {
+            Some(k) => Ok(Some(AxisSpec {
+                axis: a,
+                coordinate: Some(k.independent.clone()),
+                function: Function::Composed { outer: Box::new(ta.function.clone()), inner: Box::new(k.function.clone()) },
+            })),
+            None => Err(unsupported(&el, format!("coordinate {name} is neither a leg coordinate of the map nor driven from one by a CoordinateCouplerConstraint"))),
+        }
+    };
+    let mut rotations = Vec::new();
+    for r in &j.rotations {
+        rotations.extend(axis(r)?);
+    }
+    let mut translations = Vec::new();
+    for t in &j.translations {
+        translations.extend(axis(t)?);
+    }
+    let coordinates = j.coordinates.iter().filter(|c| leg_coordinate(&c.name)).map(|c| RangeSpec { coordinate: c.name.clone(), range: [c.range_rad.0, c.range_rad.1] }).collect();
+    let spec = SpatialSpec { joint: j.name.clone(), parent_offset: frame_spec(&j.parent), child_offset: frame_spec(&j.child), rotations, translations, coordinates };
+    // The pose at coordinate 0, for URDF viewers; legforce moves the joint from the sidecar.
+    let frame = |f: &FrameSpec| super::urdf::frame_pose(f);
+    let axes = |list: &[AxisSpec]| -> Vec<super::JointAxis> {
+        list.iter()
+            .map(|a| super::JointAxis { axis: nalgebra::Unit::new_normalize(Vector3::from(a.axis)), coordinate: None, function: Function::Constant { value: a.function.value(0.0) } })
+            .collect()
+    };
+    let at_zero = super::SpatialJoint { parent_offset: frame(&spec.parent_offset), child_in_joint: frame(&spec.child_offset).inverse(), rotations: axes(&spec.rotations), translations: axes(&spec.translations), own: vec![] };
+    let origin = at_zero.parent_offset * at_zero.motion(&[0.0; super::N_COORD]) * at_zero.child_in_joint;
+    robot.joints.push(urdf_joint(&j.name, urdf_rs::JointType::Fixed, pose(&origin), &j.parent.body, &child.name, None));
+    robot.links.push(link(&child.name, child.mass_kg, &child.com_m, &child.inertia));
+    Ok(spec)
+}
+
+/// A generic map's muscles: every muscle of the right leg that the left has too
+/// and whose path lies on the root and leg bodies, under its own name.
+fn generic_muscles(osim: &OsimModel, map: &MuscleMap, notes: &mut Vec<String>) -> Result<Vec<MapMuscle>, ImportError> {
+    let (r, l) = (&map.sides.right, &map.sides.left);
+    let on_leg = |m: &super::osim::OsimMuscle, sfx: &str| m.path.iter().all(|p| p.body == map.root_body || map.leg_bodies.iter().any(|b| format!("{b}{sfx}") == p.body));
+    let mut out = Vec::new();
+    let names = osim.muscles.iter().map(|m| &m.name).chain(osim.unsupported_muscles.iter().map(|u| &u.name));
+    for name in names {
+        let Some(base) = name.strip_suffix(r.as_str()) else { continue };
+        if map.excluded_elements.iter().any(|e| e == base) {
+            continue;
+        }
+        let (right, left) = (osim.muscle_checked(name)?, osim.muscle_checked(&format!("{base}{l}"))?);
+        let (Some(right), Some(left)) = (right, left) else {
+            notes.push(format!("muscle {name} left out: the other leg has no {base}{l}"));
+            continue;
+        };
+        if !on_leg(right, r) || !on_leg(left, l) {
+            notes.push(format!("muscle {base} left out: its path leaves the root and leg bodies"));
+            continue;
+        }
+        let strength_n = right.max_isometric_force_n;
+        if strength_n != left.max_isometric_force_n {
+            return Err(unsupported(format!("muscle {base}"), format!("the legs' maximum isometric forces differ ({} and {} N): one muscle name cannot carry both", strength_n, left.max_isometric_force_n)));
+        }
+        out.push(MapMuscle {
+            name: base.to_string(),
+            strength_n,
+            pcsa_cm2: strength_n / SPECIFIC_TENSION_N_PER_CM2,
+            pennation_deg: right.pennation_rad.unwrap_or(0.0).to_degrees(),
+            group: None,
+            elements: vec![MapElement { osim: base.to_string(), delp_strength_n: None }],
+        });
+    }
+    if out.is_empty() {
+        return Err(ImportError::Map { field: "all_muscles".into(), reason: format!("the model has no muscle of both legs (suffixes {r} and {l})") });
+    }
+    Ok(out)
+}
+
 fn convert_muscle(osim: &OsimModel, map: &MuscleMap, m: &MapMuscle, side: Side) -> Result<MuscleSpec, ImportError> {
     let field = format!("muscles.{}", m.name);
     if !(m.strength_n > 0.0 && m.strength_n.is_finite()) {
@@ -437,7 +592,7 @@ fn convert_muscle(osim: &OsimModel, map: &MuscleMap, m: &MapMuscle, side: Side) 
                 }
             })
             .collect();
-        elements.push(ElementSpec { osim: name, share, optimal_fiber_length_m: om.optimal_fiber_length_m, tendon_slack_length_m: om.tendon_slack_length_m, path });
+        elements.push(ElementSpec { osim: name, share, optimal_fiber_length_m: om.optimal_fiber_length_m, tendon_slack_length_m: om.tendon_slack_length_m, path, wraps: Vec::new() });
     }
     Ok(MuscleSpec { name: m.name.clone(), side, group: m.group, strength_n: m.strength_n, pcsa_cm2: m.pcsa_cm2, pennation_deg: m.pennation_deg, elements })
 }

@@ -14,7 +14,7 @@ pub mod sidecar;
 pub mod urdf;
 
 use function::Function;
-use nalgebra::{Isometry3, Matrix3, Unit, Vector3};
+use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use thiserror::Error;
@@ -122,6 +122,60 @@ pub struct Joint {
     pub coupled: Option<CoupledTranslation>,
     /// OpenSim coordinate range, rad.
     pub range_rad: (f64, f64),
+    /// The whole OpenSim transform, for a joint a revolute URDF joint cannot carry
+    /// (child offset frames, rotations that follow a coordinate through splines or
+    /// a coupler, a PinJoint's frames). When set, `origin`, `axis` and `coupled` are
+    /// only the pose at coordinate 0 written to the URDF for viewers.
+    pub spatial: Option<SpatialJoint>,
+}
+
+impl Joint {
+    /// The leg this joint belongs to, from its coordinates (None: none of a leg).
+    pub fn side(&self) -> Option<Side> {
+        self.coordinate.map(|c| c.side).or_else(|| self.spatial.as_ref().and_then(|s| s.axes().find_map(|a| a.coordinate).map(|c| c.side)))
+    }
+}
+
+/// OpenSim's joint transform, as Simbody's function-based mobilizer composes it:
+/// child body frame = parent body frame * `parent_offset` * translation t(q) (in
+/// the offset frame) * R(r1) R(r2) R(r3) (successive body-fixed axes) * `child_in_joint`.
+#[derive(Clone, Debug)]
+pub struct SpatialJoint {
+    pub parent_offset: Isometry3<f64>,
+    /// The child body's frame in the joint's child frame: the inverse of OpenSim's child offset frame.
+    pub child_in_joint: Isometry3<f64>,
+    pub rotations: Vec<JointAxis>,
+    pub translations: Vec<JointAxis>,
+    /// The leg coordinates this joint owns (their ranges), not those it follows through a coupler.
+    pub own: Vec<(CoordinateId, (f64, f64))>,
+}
+
+/// One TransformAxis: displacement `function(q)` along or about `axis`.
+#[derive(Clone, Debug)]
+pub struct JointAxis {
+    pub axis: Unit<Vector3<f64>>,
+    /// None: a constant displacement.
+    pub coordinate: Option<CoordinateId>,
+    pub function: Function,
+}
+
+impl SpatialJoint {
+    pub fn axes(&self) -> impl Iterator<Item = &JointAxis> {
+        self.rotations.iter().chain(&self.translations)
+    }
+
+    /// Bit k set when leg coordinate k moves the child.
+    pub fn mask(&self) -> u8 {
+        self.axes().filter(|a| !a.function.is_constant()).filter_map(|a| a.coordinate).fold(0, |m, c| m | 1 << c.index)
+    }
+
+    /// The joint frame's motion in the parent offset frame at `q` (coordinates of the leg).
+    pub fn motion(&self, q: &[f64; N_COORD]) -> Isometry3<f64> {
+        let at = |a: &JointAxis| a.function.value(a.coordinate.map_or(0.0, |c| q[c.index]));
+        let t: Vector3<f64> = self.translations.iter().map(|a| a.axis.into_inner() * at(a)).sum();
+        let r = self.rotations.iter().fold(UnitQuaternion::identity(), |r, a| r * UnitQuaternion::from_axis_angle(&a.axis, at(a)));
+        Isometry3::from_parts(Translation3::from(t), r)
+    }
 }
 
 /// Translation t(q) of a joint centre, in the parent offset frame (OpenSim's
@@ -216,6 +270,8 @@ pub struct Leg {
     pub joints: Vec<usize>,
     /// The joint of each leg coordinate.
     pub coordinate_joints: [usize; N_COORD],
+    /// OpenSim range of each leg coordinate, rad.
+    pub ranges_rad: [(f64, f64); N_COORD],
     pub muscles: Vec<usize>,
     /// Bodies of this leg (excluding the pelvis).
     pub bodies: Vec<BodyId>,
@@ -238,6 +294,9 @@ pub struct Model {
     pub credit: String,
     /// Per body: bit k set when leg coordinate k moves the body (parents-first walk).
     pub coordinate_mask: Vec<u8>,
+    /// Per body: bit k set when the body is distal to the joint that owns leg
+    /// coordinate k (the mask above without what a coupler moves, e.g. the patella).
+    pub distal_mask: Vec<u8>,
 }
 
 #[derive(Debug, Error)]
@@ -273,7 +332,7 @@ impl Model {
     }
 
     pub fn coordinate_range_rad(&self, c: CoordinateId) -> (f64, f64) {
-        self.joints[self.leg(c.side).coordinate_joints[c.index]].range_rad
+        self.leg(c.side).ranges_rad[c.index]
     }
 
     /// The muscle of a leg by Table A1 name.

@@ -66,6 +66,18 @@ pub struct OsimConstraint {
     pub kind: String,
     pub name: String,
     pub coordinates: Vec<String>,
+    /// A CoordinateCouplerConstraint of one independent coordinate: what it imposes.
+    pub coupler: Option<Coupler>,
+}
+
+/// `dependent = scale_factor * function(independent)`, as OpenSim's
+/// CoordinateCouplerConstraint holds it.
+#[derive(Clone, Debug)]
+pub struct Coupler {
+    pub independent: String,
+    pub dependent: String,
+    /// The coupler function with its scale factor applied.
+    pub function: Function,
 }
 
 /// A joint or muscle the reader cannot represent: why, kept until used.
@@ -98,6 +110,8 @@ pub struct OffsetFrame {
 #[derive(Clone, Debug)]
 pub struct OsimJoint {
     pub name: String,
+    /// OpenSim's joint type (`CustomJoint`, `PinJoint`, `WeldJoint`).
+    pub kind: String,
     pub parent: OffsetFrame,
     pub child: OffsetFrame,
     pub coordinates: Vec<OsimCoordinate>,
@@ -126,6 +140,8 @@ pub struct OsimMuscle {
     /// Hill-model optimal fibre length and tendon slack length, m (absent in path-only actuators).
     pub optimal_fiber_length_m: Option<f64>,
     pub tendon_slack_length_m: Option<f64>,
+    /// Pennation angle at optimal fibre length, rad (Hill-type muscles).
+    pub pennation_rad: Option<f64>,
     pub path: Vec<OsimPathPoint>,
 }
 
@@ -225,7 +241,8 @@ impl OsimModel {
             let jname = j.attribute("name").unwrap_or("?").to_string();
             let parsed = match j.tag_name().name() {
                 "CustomJoint" => parse_custom_joint(j),
-                other => Err(invalid(format!("joint {jname}"), format!("{other} is not supported (only CustomJoint)"))),
+                "PinJoint" | "WeldJoint" => parse_fixed_axis_joint(j),
+                other => Err(invalid(format!("joint {jname}"), format!("{other} is not supported (CustomJoint, PinJoint and WeldJoint are)"))),
             };
             match parsed {
                 Ok(pj) => joints.push(pj),
@@ -265,7 +282,9 @@ impl OsimModel {
                 .map(|b| body_of_socket(&b))
                 .collect();
             coordinates.extend(bodies.into_iter().map(|b| format!("body:{b}")));
-            constraints.push(OsimConstraint { kind: c.tag_name().name().to_string(), name: c.attribute("name").unwrap_or("?").to_string(), coordinates });
+            let cname = c.attribute("name").unwrap_or("?").to_string();
+            let coupler = if c.has_tag_name("CoordinateCouplerConstraint") { parse_coupler(c, &cname)? } else { None };
+            constraints.push(OsimConstraint { kind: c.tag_name().name().to_string(), name: cname, coordinates, coupler });
         }
         Ok(OsimModel { name, credits, gravity, bodies, joints, muscles, unsupported_joints, unsupported_muscles, constraints })
     }
@@ -401,6 +420,13 @@ fn parse_function(holder: Node, owner: &str) -> Result<Function, OsimError> {
             let y = numbers(required(f, "y", owner)?, owner)?;
             SimmSpline::new(x, y).map(Function::SimmSpline).map_err(|e| invalid(owner, e))
         }
+        "PolynomialFunction" => {
+            let coefficients = numbers(required(f, "coefficients", owner)?, owner)?;
+            if coefficients.is_empty() || coefficients.iter().any(|c| !c.is_finite()) {
+                return Err(invalid(owner, "PolynomialFunction needs at least one finite coefficient"));
+            }
+            Ok(Function::Polynomial { coefficients })
+        }
         "MultiplierFunction" => {
             let factor = scalar(f, "scale", owner)?;
             let inner = required(f, "function", owner)?;
@@ -434,11 +460,7 @@ fn parse_offset_frame(joint: Node, socket: &str, owner: &str) -> Result<OffsetFr
     }
 }
 
-fn parse_custom_joint(j: Node) -> Result<OsimJoint, OsimError> {
-    let name = j.attribute("name").unwrap_or("").to_string();
-    let owner = format!("joint {name}");
-    let parent = parse_offset_frame(j, "socket_parent_frame", &owner)?;
-    let child_frame = parse_offset_frame(j, "socket_child_frame", &owner)?;
+fn parse_coordinates(j: Node) -> Result<Vec<OsimCoordinate>, OsimError> {
     let mut coordinates = Vec::new();
     if let Some(cs) = child(j, "coordinates") {
         for c in cs.children().filter(|c| c.has_tag_name("Coordinate")) {
@@ -453,6 +475,56 @@ fn parse_custom_joint(j: Node) -> Result<OsimJoint, OsimError> {
             coordinates.push(OsimCoordinate { name: cname, range_rad: (r[0], r[1]), default_rad, locked });
         }
     }
+    Ok(coordinates)
+}
+
+/// A PinJoint (rotation about the joint frame's z) or WeldJoint (none) as the
+/// SpatialTransform a CustomJoint would give it.
+fn parse_fixed_axis_joint(j: Node) -> Result<OsimJoint, OsimError> {
+    let name = j.attribute("name").unwrap_or("").to_string();
+    let owner = format!("joint {name}");
+    let kind = j.tag_name().name().to_string();
+    let parent = parse_offset_frame(j, "socket_parent_frame", &owner)?;
+    let child_frame = parse_offset_frame(j, "socket_child_frame", &owner)?;
+    let coordinates = parse_coordinates(j)?;
+    let expected = if kind == "PinJoint" { 1 } else { 0 };
+    if coordinates.len() != expected {
+        return Err(invalid(&owner, format!("a {kind} has {expected} coordinate(s), found {}", coordinates.len())));
+    }
+    let zero = |axis: Vector3<f64>| TransformAxis { axis, coordinate: None, function: Function::Constant { value: 0.0 } };
+    let first = match coordinates.first() {
+        Some(c) => TransformAxis { axis: Vector3::z(), coordinate: Some(c.name.clone()), function: Function::Linear { slope: 1.0, intercept: 0.0 } },
+        None => zero(Vector3::z()),
+    };
+    Ok(OsimJoint {
+        name,
+        kind,
+        parent,
+        child: child_frame,
+        coordinates,
+        rotations: [first, zero(Vector3::x()), zero(Vector3::y())],
+        translations: [zero(Vector3::x()), zero(Vector3::y()), zero(Vector3::z())],
+    })
+}
+
+fn parse_coupler(c: Node, name: &str) -> Result<Option<Coupler>, OsimError> {
+    let owner = format!("CoordinateCouplerConstraint {name}");
+    let independent: Vec<String> = child_text(c, "independent_coordinate_names").unwrap_or_default().split_whitespace().map(String::from).collect();
+    let (Some(dependent), [independent]) = (child_text(c, "dependent_coordinate_name"), independent.as_slice()) else {
+        // Several independent coordinates: kept as a plain constraint, refused where it matters.
+        return Ok(None);
+    };
+    let function = parse_function(required(c, "coupled_coordinates_function", &owner)?, &owner)?;
+    let scale = child(c, "scale_factor").map(|_| scalar(c, "scale_factor", &owner)).transpose()?.unwrap_or(1.0);
+    Ok(Some(Coupler { independent: independent.clone(), dependent, function: function.scaled(scale) }))
+}
+
+fn parse_custom_joint(j: Node) -> Result<OsimJoint, OsimError> {
+    let name = j.attribute("name").unwrap_or("").to_string();
+    let owner = format!("joint {name}");
+    let parent = parse_offset_frame(j, "socket_parent_frame", &owner)?;
+    let child_frame = parse_offset_frame(j, "socket_child_frame", &owner)?;
+    let coordinates = parse_coordinates(j)?;
     let st = required(j, "SpatialTransform", &owner)?;
     let mut axes = Vec::new();
     for (i, tname) in ["rotation1", "rotation2", "rotation3", "translation1", "translation2", "translation3"].iter().enumerate() {
@@ -482,7 +554,7 @@ fn parse_custom_joint(j: Node) -> Result<OsimJoint, OsimError> {
     let mut next = || it.next().unwrap();
     let rotations = [next(), next(), next()];
     let translations = [next(), next(), next()];
-    Ok(OsimJoint { name, parent, child: child_frame, coordinates, rotations, translations })
+    Ok(OsimJoint { name, kind: "CustomJoint".into(), parent, child: child_frame, coordinates, rotations, translations })
 }
 
 fn parse_muscle(m: Node, path: Node) -> Result<OsimMuscle, OsimError> {
@@ -496,6 +568,7 @@ fn parse_muscle(m: Node, path: Node) -> Result<OsimMuscle, OsimError> {
     let max_isometric_force_n = child(m, "max_isometric_force").map(|_| scalar(m, "max_isometric_force", &owner)).transpose()?.unwrap_or(0.0);
     let length = |tag: &str| child(m, tag).map(|_| scalar(m, tag, &owner)).transpose();
     let (optimal_fiber_length_m, tendon_slack_length_m) = (length("optimal_fiber_length")?, length("tendon_slack_length")?);
+    let pennation_rad = length("pennation_angle_at_optimal")?;
     let points = required(path, "PathPointSet", &owner).and_then(|s| required(s, "objects", &owner))?;
     let mut out = Vec::new();
     for p in points.children().filter(|c| c.is_element()) {
@@ -527,7 +600,7 @@ fn parse_muscle(m: Node, path: Node) -> Result<OsimMuscle, OsimError> {
         };
         out.push(OsimPathPoint { name: pname, body, kind });
     }
-    Ok(OsimMuscle { name, max_isometric_force_n, optimal_fiber_length_m, tendon_slack_length_m, path: out })
+    Ok(OsimMuscle { name, max_isometric_force_n, optimal_fiber_length_m, tendon_slack_length_m, pennation_rad, path: out })
 }
 
 #[cfg(test)]

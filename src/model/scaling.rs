@@ -10,7 +10,7 @@
 //! change; segment masses scale with body mass (mass distribution preserved).
 
 use super::{Model, ModelError, PointKind, Segment};
-use nalgebra::Translation3;
+use nalgebra::{Isometry3, Translation3};
 use serde::{Deserialize, Serialize};
 
 /// Hip-joint-centre to hip-joint-centre, hip to knee centre (at knee_angle 0),
@@ -85,6 +85,16 @@ impl Model {
         }
         for j in out.joints.iter_mut() {
             let s = body_factor[j.parent.0 as usize];
+            if let Some(sp) = j.spatial.as_mut() {
+                // OpenSim scales a joint's parent offset and translations with the parent, its child offset with the child.
+                sp.parent_offset.translation = Translation3::from(sp.parent_offset.translation.vector * s);
+                for a in sp.translations.iter_mut() {
+                    a.function = a.function.scaled(s);
+                }
+                let c = body_factor[j.child.0 as usize];
+                let offset = sp.child_in_joint.inverse();
+                sp.child_in_joint = Isometry3::from_parts(Translation3::from(offset.translation.vector * c), offset.rotation).inverse();
+            }
             j.origin.translation = Translation3::from(j.origin.translation.vector * s);
             if let Some(c) = j.coupled.as_mut() {
                 for f in c.functions.iter_mut() {

@@ -19,7 +19,66 @@ pub struct Sidecar {
     pub baseline: BaselineLengths,
     /// Joint-centre translations that move with a coordinate, in the joint's parent offset frame.
     pub coupled_translations: Vec<CoupledSpec>,
+    /// Joints a revolute URDF joint cannot carry, in OpenSim's own terms (the URDF
+    /// holds a fixed joint of the same name, posed at coordinate 0, for viewers).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub spatial_joints: Vec<SpatialSpec>,
+    /// Wrap surfaces the muscle paths name.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub wrap_objects: Vec<WrapSpec>,
     pub muscles: Vec<MuscleSpec>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpatialSpec {
+    /// The URDF (fixed) joint this replaces: the OpenSim joint's name.
+    pub joint: String,
+    /// OpenSim's parent and child offset frames: translation (m) and body-fixed x-y-z orientation (rad).
+    pub parent_offset: FrameSpec,
+    pub child_offset: FrameSpec,
+    /// Rotations about successive body-fixed axes, then translations in the parent offset frame.
+    pub rotations: Vec<AxisSpec>,
+    pub translations: Vec<AxisSpec>,
+    /// The leg coordinates the joint owns, with their ranges.
+    pub coordinates: Vec<RangeSpec>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrameSpec {
+    pub translation: [f64; 3],
+    pub orientation_xyz: [f64; 3],
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxisSpec {
+    pub axis: [f64; 3],
+    /// Leg coordinate the function takes (absent: a constant).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coordinate: Option<String>,
+    pub function: Function,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RangeSpec {
+    pub coordinate: String,
+    pub range: [f64; 2],
+}
+
+/// An OpenSim WrapCylinder fixed in a body.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WrapSpec {
+    pub name: String,
+    pub body: String,
+    pub frame: FrameSpec,
+    pub radius: f64,
+    pub length: f64,
+    /// OpenSim's quadrant: `all`, `+x`, `-x`, `+y`, `-y`.
+    pub quadrant: String,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -74,6 +133,18 @@ pub struct ElementSpec {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tendon_slack_length_m: Option<f64>,
     pub path: Vec<PointSpec>,
+    /// The path's PathWraps, in order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub wraps: Vec<PathWrapSpec>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PathWrapSpec {
+    pub wrap_object: String,
+    /// OpenSim's range: the 1-based first and last path points the wrap may
+    /// act between; -1 -1 for the whole path.
+    pub range: [i32; 2],
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]

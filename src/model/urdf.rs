@@ -25,6 +25,12 @@ pub fn from_strings(urdf: &str, sidecar: &str) -> Result<Model, ModelError> {
     build(&robot, &sidecar)
 }
 
+/// An OpenSim offset frame (translation, body-fixed x-y-z orientation) as a pose.
+pub fn frame_pose(f: &super::sidecar::FrameSpec) -> Isometry3<f64> {
+    let o = Vector3::new(f.orientation_xyz[0], f.orientation_xyz[1], f.orientation_xyz[2]);
+    Isometry3::from_parts(Translation3::new(f.translation[0], f.translation[1], f.translation[2]), UnitQuaternion::from_rotation_matrix(&super::import::xyz_body_fixed(&o)))
+}
+
 fn segment_of(name: &str) -> Segment {
     if name == "pelvis" {
         Segment::Pelvis
@@ -74,7 +80,39 @@ fn build(robot: &urdf_rs::Robot, sc: &Sidecar) -> Result<Model, ModelError> {
             }
             ref t => return Err(err("model.urdf", format!("joint {}: type {t:?} is not supported", j.name))),
         };
-        joints.push(Joint { name: j.name.clone(), parent: body_id(&j.parent.link)?, child: body_id(&j.child.link)?, origin, axis, coordinate, coupled: None, range_rad });
+        joints.push(Joint { name: j.name.clone(), parent: body_id(&j.parent.link)?, child: body_id(&j.child.link)?, origin, axis, coordinate, coupled: None, range_rad, spatial: None });
+    }
+    for s in &sc.spatial_joints {
+        let what = || format!("spatial joint {}", s.joint);
+        let j = joints.iter_mut().find(|j| j.name == s.joint).ok_or_else(|| err("muscles.json", format!("{}: no URDF joint of that name", what())))?;
+        if j.axis.is_some() {
+            return Err(err("muscles.json", format!("{}: the URDF joint must be fixed (the sidecar carries its motion)", what())));
+        }
+        let coord = |name: &str| CoordinateId::from_osim_name(name).ok_or_else(|| err("muscles.json", format!("{}: {name} is not a leg coordinate", what())));
+        let axes = |list: &[super::sidecar::AxisSpec]| -> Result<Vec<JointAxis>, ModelError> {
+            list.iter()
+                .map(|a| {
+                    let v = Vector3::new(a.axis[0], a.axis[1], a.axis[2]);
+                    if !(v.norm() > 0.0) {
+                        return Err(err("muscles.json", format!("{}: zero axis", what())));
+                    }
+                    Ok(JointAxis { axis: Unit::new_normalize(v), coordinate: a.coordinate.as_deref().map(coord).transpose()?, function: a.function.clone() })
+                })
+                .collect()
+        };
+        let own = s.coordinates.iter().map(|c| Ok((coord(&c.coordinate)?, (c.range[0], c.range[1])))).collect::<Result<Vec<_>, ModelError>>()?;
+        let spatial = SpatialJoint {
+            parent_offset: frame_pose(&s.parent_offset),
+            child_in_joint: frame_pose(&s.child_offset).inverse(),
+            rotations: axes(&s.rotations)?,
+            translations: axes(&s.translations)?,
+            own,
+        };
+        let sides: Vec<Side> = spatial.axes().filter_map(|a| a.coordinate.map(|c| c.side)).collect();
+        if sides.windows(2).any(|w| w[0] != w[1]) {
+            return Err(err("muscles.json", format!("{}: coordinates of both legs", what())));
+        }
+        j.spatial = Some(spatial);
     }
     for c in &sc.coupled_translations {
         let coord = CoordinateId::from_osim_name(&c.coordinate).ok_or_else(|| err("muscles.json", format!("coupled translation: unknown coordinate {}", c.coordinate)))?;
@@ -146,8 +184,9 @@ fn build(robot: &urdf_rs::Robot, sc: &Sidecar) -> Result<Model, ModelError> {
         muscle_names: names_r,
         credit: sc.credit.clone(),
         coordinate_mask: Vec::new(),
+        distal_mask: Vec::new(),
     };
-    model.coordinate_mask = coordinate_masks(&model);
+    (model.coordinate_mask, model.distal_mask) = coordinate_masks(&model)?;
     Ok(model)
 }
 
@@ -158,7 +197,7 @@ fn leg(joints: &[Joint], root: BodyId, side: Side) -> Result<Leg, ModelError> {
     let mut frontier = vec![root];
     while let Some(b) = frontier.pop() {
         for (i, j) in joints.iter().enumerate().filter(|(_, j)| j.parent == b) {
-            let belongs = b != root || j.coordinate.map(|c| c.side) == Some(side);
+            let belongs = b != root || j.side() == Some(side);
             if belongs {
                 order.push(i);
                 bodies.push(j.child);
@@ -167,30 +206,52 @@ fn leg(joints: &[Joint], root: BodyId, side: Side) -> Result<Leg, ModelError> {
         }
     }
     let mut coordinate_joints = [usize::MAX; N_COORD];
+    let mut ranges_rad = [(0.0, 0.0); N_COORD];
     for &i in &order {
+        if joints[i].side().is_some_and(|s| s != side) {
+            return Err(err("model.urdf", format!("joint {} of the {} leg has a coordinate of the other leg", joints[i].name, side.name())));
+        }
         if let Some(c) = joints[i].coordinate {
-            if c.side != side {
-                return Err(err("model.urdf", format!("joint {} of the {} leg has a {} coordinate", joints[i].name, side.name(), c.side.name())));
+            coordinate_joints[c.index] = i;
+            ranges_rad[c.index] = joints[i].range_rad;
+        }
+        for &(c, range) in joints[i].spatial.iter().flat_map(|s| &s.own) {
+            if coordinate_joints[c.index] != usize::MAX {
+                return Err(err("muscles.json", format!("{} is owned by two joints ({} and {})", c.osim_name(), joints[coordinate_joints[c.index]].name, joints[i].name)));
             }
             coordinate_joints[c.index] = i;
+            ranges_rad[c.index] = range;
         }
     }
     if let Some(k) = coordinate_joints.iter().position(|&j| j == usize::MAX) {
         return Err(err("model.urdf", format!("the {} leg has no joint for {}", side.name(), LEG_COORDINATES[k])));
     }
-    Ok(Leg { side, joints: order, coordinate_joints, muscles: Vec::new(), bodies })
+    Ok(Leg { side, joints: order, coordinate_joints, ranges_rad, muscles: Vec::new(), bodies })
 }
 
-/// For each body, the bit set of its leg's coordinates that move it.
-fn coordinate_masks(model: &Model) -> Vec<u8> {
+/// For each body, the bit sets of its leg's coordinates that move it and of
+/// those whose owning joint it is distal to. A coordinate that moves a body
+/// through two joints of its chain (rates that would add) is refused.
+fn coordinate_masks(model: &Model) -> Result<(Vec<u8>, Vec<u8>), ModelError> {
     let mut mask = vec![0u8; model.bodies.len()];
+    let mut distal = vec![0u8; model.bodies.len()];
     for leg in &model.legs {
         for &ji in &leg.joints {
             let j = &model.joints[ji];
-            let inherited = mask[j.parent.0 as usize];
-            let own = j.coordinate.map(|c| 1u8 << c.index).unwrap_or(0) | j.coupled.as_ref().map(|c| 1u8 << c.coordinate.index).unwrap_or(0);
+            let (inherited, inherited_distal) = (mask[j.parent.0 as usize], distal[j.parent.0 as usize]);
+            let (own, owned) = match &j.spatial {
+                Some(s) => (s.mask(), s.own.iter().fold(0u8, |m, (c, _)| m | 1 << c.index)),
+                None => {
+                    let rotation = j.coordinate.map(|c| 1u8 << c.index).unwrap_or(0);
+                    (rotation | j.coupled.as_ref().map(|c| 1u8 << c.coordinate.index).unwrap_or(0), rotation)
+                }
+            };
+            if j.spatial.is_some() && own & inherited != 0 {
+                return Err(err("muscles.json", format!("joint {}: a coordinate that already moves its parent moves it again (not supported)", j.name)));
+            }
             mask[j.child.0 as usize] = inherited | own;
+            distal[j.child.0 as usize] = inherited_distal | owned;
         }
     }
-    mask
+    Ok((mask, distal))
 }
