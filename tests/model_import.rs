@@ -207,8 +207,9 @@ fn coordinate_couplers_on_the_legs_are_refused_by_name() {
 }
 
 /// Only what the map imports is checked: a non-CustomJoint elsewhere (a welded
-/// hand) and a wrap object on a muscle the map leaves out (add_brev) change
-/// nothing; the same wrap on a mapped muscle (glut_med1) is refused naming it.
+/// hand) and a wrap the model does not define on a muscle the map leaves out
+/// (add_brev) change nothing; the same wrap on a mapped muscle (glut_med1) is
+/// refused naming both.
 #[test]
 fn only_the_imported_joints_and_muscles_are_checked() {
     let Some(osim) = shared_osim("the lazy checks") else { return };
@@ -227,7 +228,7 @@ fn only_the_imported_joints_and_muscles_are_checked() {
     };
     assert_eq!(import_text(&wrapped("add_brev_r"), "wrap_unmapped").unwrap().urdf, plain.urdf);
     let e = import_text(&wrapped("glut_med1_r"), "wrap_mapped").err().unwrap();
-    assert!(e.contains("muscle glut_med1_r") && e.contains("wrap objects are not supported"), "{e}");
+    assert!(e.contains("muscle glut_med1_r: wrap object femur_cyl") && e.contains("is not in any body's WrapObjectSet"), "{e}");
 }
 
 /// OpenSim 3.x files get the way to convert them, not "body ground: missing

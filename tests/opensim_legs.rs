@@ -57,9 +57,15 @@ fn worst_errors(model: &Model, fixture: &str) -> (f64, f64, usize) {
             let g = muscle_geometry(model, &mut ws, side, &LegPosture(q.try_into().unwrap()));
             for &(row, col) in &columns {
                 let l = s["lengths_m"][p][col].as_f64().unwrap();
+                if std::env::var_os("LEGS_DEBUG").is_some() && (g.lengths[row] - l).abs() > 1e-5 {
+                    println!("{} {} posture {p}: length {} vs {} ({:e})", side.name(), model.muscle_names[row], g.lengths[row], l, g.lengths[row] - l);
+                }
                 el = el.max((g.lengths[row] - l).abs());
                 for k in 0..6 {
                     let r = s["moment_arms_m"][p][col][k].as_f64().unwrap();
+                    if std::env::var_os("LEGS_DEBUG").is_some() && (g.moment_arms[(row, k)] - r).abs() > 1e-5 {
+                        println!("{} {} posture {p} coordinate {k}: moment arm {} vs {r}", side.name(), model.muscle_names[row], g.moment_arms[(row, k)]);
+                    }
                     er = er.max((g.moment_arms[(row, k)] - r).abs());
                 }
                 n += 1;
@@ -69,17 +75,38 @@ fn worst_errors(model: &Model, fixture: &str) -> (f64, f64, usize) {
     (el, er, n)
 }
 
-/// The muscles without wrap surfaces: exact to rounding (the fixture's ten digits).
+/// Every muscle the generic map imports, wrap cylinders included, both legs,
+/// 100 postures: exact to the fixtures' ten digits (measured 5.0e-11 m on lengths,
+/// 5.0e-12 m on moment arms, both models). The gastrocnemii (two wrap surfaces
+/// each) are left out, and the import says so.
 #[test]
-fn unwrapped_muscles_match_opensim() {
+fn every_imported_muscle_matches_opensim() {
     for (file, fixture) in [("Rajagopal2016.osim", "opensim_legs_rajagopal2016.json"), ("LaiUhlrich2022.osim", "opensim_legs_laiuhlrich2022.json")] {
         let Some(osim) = shared_model(file) else { return };
-        let parsed = OsimModel::from_file(&osim).unwrap();
-        let mut map = generic_map();
-        map.excluded_elements = parsed.unsupported_muscles.iter().filter_map(|u| u.name.strip_suffix("_r")).map(String::from).collect();
-        let model = load(&osim, &map);
+        let model = load(&osim, &generic_map());
+        assert_eq!(model.muscle_names.len(), 38, "{file}: 40 muscles per leg less the two gastrocnemii");
+        assert!(model.muscles.iter().any(|m| m.elements.iter().any(|e| !e.wraps.is_empty())));
         let (el, er, n) = worst_errors(&model, fixture);
-        println!("{file}: {} unwrapped muscles, {n} muscle-postures: worst length error {el:.3e} m, worst moment-arm error {er:.3e} m", model.muscle_names.len());
+        println!("{file}: {} muscles, {n} muscle-postures: worst length error {el:.3e} m, worst moment-arm error {er:.3e} m", model.muscle_names.len());
         assert!(el < 1e-9 && er < 1e-9, "{file}: length {el:e} m, moment arm {er:e} m");
     }
+}
+
+/// A path over two wrap surfaces is refused by name (OpenSim's iteration over
+/// several is not reproduced to 0.1 mm); a generic map leaves it out and says why.
+#[test]
+fn paths_over_several_wrap_surfaces_are_left_out_or_refused_by_name() {
+    let Some(osim) = shared_model("Rajagopal2016.osim") else { return };
+    let model = OsimModel::from_file(&osim).unwrap();
+    let source = || Source { osim_model: "test".into(), osim_sha256: String::new(), map_sha256: String::new(), generator: "test".into() };
+    let imported = import(&model, &generic_map(), source()).unwrap();
+    for m in ["gasmed", "gaslat"] {
+        assert!(imported.notes.iter().any(|n| n.starts_with(&format!("muscle {m} left out: its path wraps over 2 surfaces"))), "{:?}", imported.notes);
+        assert!(imported.notice.contains(&format!("muscle {m} left out")));
+    }
+    let mut map: MuscleMap = serde_json::from_str(&std::fs::read_to_string(root().join("musculoskeletal/maps/generic_legs.json")).unwrap()).unwrap();
+    map.all_muscles = false;
+    map.muscles = serde_json::from_value(serde_json::json!([{ "name": "gastrocnemius", "strength_N": 1000.0, "pcsa_cm2": 10.0, "pennation_deg": 10.0, "group": null, "elements": [{ "osim": "gasmed" }] }])).unwrap();
+    let e = import(&model, &map, source()).err().unwrap().to_string();
+    assert!(e.contains("muscle gasmed_r: its path wraps over 2 surfaces (GasMed_at_shank_r, Gastroc_at_condyles_r)"), "{e}");
 }

@@ -6,6 +6,7 @@ pub mod kinematics;
 pub mod muscles;
 pub mod statics;
 pub mod workspace;
+pub mod wrap;
 
 pub use kinematics::{forward_kinematics, LegPosture};
 pub use muscles::{muscle_geometry, MuscleGeometry};

@@ -9,7 +9,7 @@
 
 use super::kinematics::{forward_kinematics, point_rates, LegPosture};
 use super::Workspace;
-use crate::model::{Element, Model, PointKind, Side, N_COORD};
+use crate::model::{BodyId, Element, Model, PointKind, Side, N_COORD};
 use nalgebra::{DMatrix, Isometry3, Point3, Vector3};
 
 /// Lengths (m) and moment arms (m, n_muscles x 6) of one leg's muscles,
@@ -64,19 +64,30 @@ pub fn is_active(kind: &PointKind, q: &LegPosture) -> bool {
     }
 }
 
-/// Length of one element and dL/dq for the six coordinates.
-///
-/// Where both ends of a path segment ride on bodies that coordinate k moves
-/// alike (the same rigid motion), it cannot change the segment's length: that term is exactly
-/// zero rather than the ~1e-17 m a cross product would leave, so a muscle
-/// has an exact zero moment arm about every joint it does not cross.
-fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture) -> (f64, [f64; N_COORD]) {
-    ws.points.clear();
-    ws.point_rates.clear();
-    ws.local_rates.clear();
-    ws.point_bodies.clear();
-    for p in e.path.iter().filter(|p| is_active(&p.kind, q)) {
-        let frame = ws.frames[p.body.0 as usize];
+/// A point of an element's current path (OpenSim's currentPath): an active
+/// path point or a wrap surface's tangent point.
+#[derive(Copy, Clone, Debug)]
+pub struct CurrentPoint {
+    pub body: BodyId,
+    pub world: Point3<f64>,
+    /// Where a tangent point is now; `world` is where OpenSim's lengths see it (see `wrap::apply`).
+    pub fresh: Point3<f64>,
+    /// World velocity of the point within its body per coordinate rate (a moving point's own functions).
+    pub local_rate: [Vector3<f64>; N_COORD],
+    /// Index into the element's path; `usize::MAX` for a tangent point.
+    pub source: usize,
+    /// Index into the element's wraps, for a tangent point.
+    pub wrap: Option<usize>,
+    /// For a wrap's second tangent point: the length over the surface from the first, m.
+    pub arc_m: f64,
+}
+
+/// The current path of `e` at posture q into `out`: the active points, then the
+/// wrap surfaces' tangent points. Requires `forward_kinematics` for the element's side.
+pub fn current_path(model: &Model, frames: &[Isometry3<f64>], e: &Element, q: &LegPosture, out: &mut Vec<CurrentPoint>) {
+    out.clear();
+    for (source, p) in e.path.iter().enumerate().filter(|(_, p)| is_active(&p.kind, q)) {
+        let frame = frames[p.body.0 as usize];
         let mut local_rate = [Vector3::zeros(); N_COORD];
         let local = match &p.kind {
             PointKind::Fixed { location_m } | PointKind::Conditional { location_m, .. } => *location_m,
@@ -93,31 +104,54 @@ fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture
             }
         };
         let world = frame * Point3::from(local);
-        ws.point_rates.push(point_rates(model, ws, p.body, &world));
-        ws.local_rates.push(local_rate);
-        ws.point_bodies.push(p.body);
-        ws.points.push(world);
+        out.push(CurrentPoint { body: p.body, world, fresh: world, local_rate, source, wrap: None, arc_m: 0.0 });
+    }
+    if !e.wraps.is_empty() {
+        super::wrap::apply(model, frames, e, out);
+    }
+}
+
+/// Length of one element and dL/dq for the six coordinates.
+///
+/// Where both ends of a path segment ride on bodies that coordinate k moves
+/// alike (the same rigid motion), it cannot change the segment's length: that term is exactly
+/// zero rather than the ~1e-17 m a cross product would leave, so a muscle
+/// has an exact zero moment arm about every joint it does not cross. The arc
+/// over a wrap surface rides on the surface's body, as OpenSim's tangent points do.
+fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture) -> (f64, [f64; N_COORD]) {
+    let mut path = std::mem::take(&mut ws.path);
+    current_path(model, &ws.frames, e, q, &mut path);
+    ws.point_rates.clear();
+    for p in &path {
+        let r = point_rates(model, ws, p.body, &p.world);
+        ws.point_rates.push(r);
     }
     let mut length = 0.0;
     let mut dl = [0.0; N_COORD];
-    for i in 1..ws.points.len() {
-        let seg = ws.points[i] - ws.points[i - 1];
+    for i in 1..path.len() {
+        let (pa, pb) = (&path[i - 1], &path[i]);
+        if pa.wrap.is_some() && pa.wrap == pb.wrap {
+            length += pb.arc_m;
+            continue;
+        }
+        let seg = pb.world - pa.world;
         let l = seg.norm();
         length += l;
         if l == 0.0 {
             continue;
         }
         let u = seg / l;
-        let (a, b) = (ws.point_bodies[i - 1].0 as usize, ws.point_bodies[i].0 as usize);
+        let (a, b) = (pa.body.0 as usize, pb.body.0 as usize);
         let (ma, mb) = (model.coordinate_mask[a], model.coordinate_mask[b]);
         for k in 0..N_COORD {
-            let mut rel = ws.local_rates[i][k] - ws.local_rates[i - 1][k];
+            let mut rel = pb.local_rate[k] - pa.local_rate[k];
             if ma & mb & (1 << k) == 0 || ws.rates[a][k] != ws.rates[b][k] {
                 rel += ws.point_rates[i][k] - ws.point_rates[i - 1][k];
             }
             dl[k] += u.dot(&rel);
         }
     }
+    ws.path = path;
     (length, dl)
 }
 

@@ -7,7 +7,7 @@
 
 use super::kinematics::point_rates;
 use super::Workspace;
-use crate::model::{BodyId, Model, PointKind, Side, N_COORD};
+use crate::model::{BodyId, Model, Side, N_COORD};
 use nalgebra::{Point3, Vector3};
 
 /// Standard gravity, m/s^2, along world -Y.
@@ -120,17 +120,10 @@ pub fn joint_reactions(model: &Model, ws: &Workspace, side: Side, q: &super::Leg
     )
 }
 
-/// World positions of an element's active path points, with their bodies.
+/// World positions of an element's current path (active points and wrap
+/// tangent points), with their bodies.
 pub fn active_points(model: &Model, ws: &Workspace, e: &crate::model::Element, q: &super::LegPosture) -> Vec<(BodyId, Point3<f64>)> {
-    e.path
-        .iter()
-        .filter(|p| super::muscles::is_active(&p.kind, q))
-        .map(|p| {
-            let local = match &p.kind {
-                PointKind::Fixed { location_m } | PointKind::Conditional { location_m, .. } => *location_m,
-                PointKind::Moving { .. } => super::muscles::moving_location(model, &p.kind, q),
-            };
-            (p.body, ws.frames[p.body.0 as usize] * Point3::from(local))
-        })
-        .collect()
+    let mut path = Vec::with_capacity(e.path.len() + 2 * e.wraps.len());
+    super::muscles::current_path(model, &ws.frames, e, q, &mut path);
+    path.iter().map(|p| (p.body, p.world)).collect()
 }

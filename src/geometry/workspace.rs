@@ -36,10 +36,8 @@ pub struct Workspace {
     pub rates: Vec<[BodyRate; N_COORD]>,
     /// Side the kinematic quantities above belong to.
     pub side: Option<crate::model::Side>,
-    pub(crate) points: Vec<Point3<f64>>,
+    pub(crate) path: Vec<super::muscles::CurrentPoint>,
     pub(crate) point_rates: Vec<[Vector3<f64>; N_COORD]>,
-    pub(crate) local_rates: Vec<[Vector3<f64>; N_COORD]>,
-    pub(crate) point_bodies: Vec<crate::model::BodyId>,
     /// Muscle lengths of the last `muscle_geometry` call, m (Table A1 order).
     pub lengths: Vec<f64>,
     /// Moment arms of the last call, n_muscles x 6, m (OpenSim signs, r = -dL/dq).
@@ -54,6 +52,7 @@ impl Workspace {
             .flat_map(|m| m.elements.iter().map(|e| e.path.len()))
             .max()
             .unwrap_or(0);
+        let n_wraps = model.muscles.iter().flat_map(|m| m.elements.iter().map(|e| e.wraps.len())).max().unwrap_or(0);
         let n = model.muscle_names.len();
         Workspace {
             frames: vec![Isometry3::identity(); model.bodies.len()],
@@ -62,10 +61,9 @@ impl Workspace {
             translation_rates: [Vector3::zeros(); N_COORD],
             rates: vec![[BodyRate::default(); N_COORD]; model.bodies.len()],
             side: None,
-            points: Vec::with_capacity(n_points),
-            point_rates: Vec::with_capacity(n_points),
-            local_rates: Vec::with_capacity(n_points),
-            point_bodies: Vec::with_capacity(n_points),
+            // Each wrap adds two tangent points.
+            path: Vec::with_capacity(n_points + 2 * n_wraps),
+            point_rates: Vec::with_capacity(n_points + 2 * n_wraps),
             lengths: vec![0.0; n],
             moment_arms: DMatrix::zeros(n, N_COORD),
         }

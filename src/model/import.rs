@@ -234,6 +234,19 @@ pub fn import(osim: &OsimModel, map: &MuscleMap, source: Source) -> Result<Impor
             muscles.push(spec);
         }
     }
+    let mut wrap_objects: Vec<WrapSpec> = Vec::new();
+    for w in muscles.iter().flat_map(|m| &m.elements).flat_map(|e| &e.wraps) {
+        if wrap_objects.iter().any(|o| o.name == w.wrap_object) {
+            continue;
+        }
+        let o = osim.wrap_object(&w.wrap_object).expect("checked by convert_muscle");
+        if !robot.links.iter().any(|l| l.name == o.body) {
+            return Err(unsupported(format!("wrap object {}", o.name), format!("is fixed in body {}, which the imported legs do not hold", o.body)));
+        }
+        used_bodies.push(o.body.clone());
+        let frame = frame_spec(&OffsetFrame { body: o.body.clone(), translation_m: o.translation_m, orientation_xyz_rad: o.orientation_xyz_rad });
+        wrap_objects.push(WrapSpec { name: o.name.clone(), body: o.body.clone(), frame, radius: o.radius_m, length: o.length_m, quadrant: o.quadrant.clone() });
+    }
     for c in osim.constraints.iter().filter(|c| !c.coupler.as_ref().is_some_and(|k| couplers.iter().any(|u| std::ptr::eq(*u, k)))) {
         let touches: Vec<&str> = c
             .coordinates
@@ -265,7 +278,7 @@ pub fn import(osim: &OsimModel, map: &MuscleMap, source: Source) -> Result<Impor
         baseline,
         coupled_translations: coupled,
         spatial_joints: spatial,
-        wrap_objects: Vec::new(),
+        wrap_objects,
         muscles,
     };
     let body = urdf_rs::write_to_string(&robot).map_err(|e| unsupported("urdf", e.to_string()))?;
@@ -510,6 +523,21 @@ fn convert_spatial(osim: &OsimModel, j: &OsimJoint, couplers: &[&Coupler], leg_c
     Ok(spec)
 }
 
+/// Why a path over several wrap surfaces is refused: OpenSim 4.6 iterates over them
+/// (sliding tangent points to within 0.1 degree of tangency, lengths from positions it
+/// cached in an earlier pass), and legforce's reproduction of that agrees on lengths
+/// (13 µm) but not on moment arms (up to 0.6 mm on the gastrocnemii of Rajagopal 2016).
+fn several_wraps(wraps: &[PathWrapSpec]) -> Option<String> {
+    (wraps.len() > 1).then(|| {
+        let names: Vec<&str> = wraps.iter().map(|w| w.wrap_object.as_str()).collect();
+        format!(
+            "its path wraps over {} surfaces ({}); legforce reproduces OpenSim's wrapping over one surface (to 1e-10 m), not yet its iteration over several (moment arms up to 0.6 mm off)",
+            names.len(),
+            names.join(", ")
+        )
+    })
+}
+
 /// A generic map's muscles: every muscle of the right leg that the left has too
 /// and whose path lies on the root and leg bodies, under its own name.
 fn generic_muscles(osim: &OsimModel, map: &MuscleMap, notes: &mut Vec<String>) -> Result<Vec<MapMuscle>, ImportError> {
@@ -529,6 +557,17 @@ fn generic_muscles(osim: &OsimModel, map: &MuscleMap, notes: &mut Vec<String>) -
         };
         if !on_leg(right, r) || !on_leg(left, l) {
             notes.push(format!("muscle {base} left out: its path leaves the root and leg bodies"));
+            continue;
+        }
+        let active = |m: &super::osim::OsimMuscle| -> Vec<PathWrapSpec> {
+            m.wraps
+                .iter()
+                .filter(|w| osim.wrap_object(&w.wrap_object).is_none_or(|o| o.active))
+                .map(|w| PathWrapSpec { wrap_object: w.wrap_object.clone(), range: [w.range.0, w.range.1] })
+                .collect()
+        };
+        if let Some(why) = several_wraps(&active(right)).or_else(|| several_wraps(&active(left))) {
+            notes.push(format!("muscle {base} left out: {why}"));
             continue;
         }
         let strength_n = right.max_isometric_force_n;
@@ -592,7 +631,23 @@ fn convert_muscle(osim: &OsimModel, map: &MuscleMap, m: &MapMuscle, side: Side) 
                 }
             })
             .collect();
-        elements.push(ElementSpec { osim: name, share, optimal_fiber_length_m: om.optimal_fiber_length_m, tendon_slack_length_m: om.tendon_slack_length_m, path, wraps: Vec::new() });
+        let mut wraps = Vec::new();
+        for w in &om.wraps {
+            let what = format!("muscle {name}: wrap object {}", w.wrap_object);
+            let o = osim.wrap_object(&w.wrap_object).ok_or_else(|| unsupported(&what, "is not in any body's WrapObjectSet"))?;
+            if o.kind != "WrapCylinder" {
+                return Err(unsupported(&what, format!("is a {}; legforce implements OpenSim's WrapCylinder only (WrapEllipsoid, WrapSphere and WrapTorus are not)", o.kind)));
+            }
+            super::parse_quadrant(&o.quadrant).map_err(|e| unsupported(&what, e))?;
+            // OpenSim skips an inactive wrap object.
+            if o.active {
+                wraps.push(PathWrapSpec { wrap_object: o.name.clone(), range: [w.range.0, w.range.1] });
+            }
+        }
+        if let Some(why) = several_wraps(&wraps) {
+            return Err(unsupported(format!("muscle {name}"), why));
+        }
+        elements.push(ElementSpec { osim: name, share, optimal_fiber_length_m: om.optimal_fiber_length_m, tendon_slack_length_m: om.tendon_slack_length_m, path, wraps });
     }
     Ok(MuscleSpec { name: m.name.clone(), side, group: m.group, strength_n: m.strength_n, pcsa_cm2: m.pcsa_cm2, pennation_deg: m.pennation_deg, elements })
 }

@@ -222,6 +222,47 @@ pub struct Element {
     pub optimal_fiber_length_m: Option<f64>,
     pub tendon_slack_length_m: Option<f64>,
     pub path: Vec<PathPoint>,
+    /// OpenSim's PathWraps of the path, in order.
+    pub wraps: Vec<PathWrap>,
+}
+
+/// A path's use of a wrap surface (OpenSim's PathWrap).
+#[derive(Clone, Debug)]
+pub struct PathWrap {
+    /// Index into `Model::wraps`.
+    pub wrap: usize,
+    /// OpenSim's 1-based first and last path points the wrap may act between
+    /// (below 1: the path's first or last point), counting inactive points.
+    pub range: (i32, i32),
+}
+
+/// OpenSim's WrapCylinder: axis along z of its frame, centred on the frame's origin.
+#[derive(Clone, Debug)]
+pub struct WrapCylinder {
+    pub name: String,
+    pub body: BodyId,
+    /// The cylinder's frame in its body.
+    pub frame: Isometry3<f64>,
+    pub radius_m: f64,
+    pub length_m: f64,
+    /// OpenSim's quadrant: the wrap-frame axis (0 x, 1 y, 2 z) and side (+1, -1)
+    /// the path must wrap on; None for `all`.
+    pub quadrant: Option<(usize, i8)>,
+}
+
+/// OpenSim's quadrant names (WrapObject::extendFinalizeFromProperties).
+pub fn parse_quadrant(name: &str) -> Result<Option<(usize, i8)>, String> {
+    let (sign, axis) = match name.strip_prefix('-') {
+        Some(a) => (-1, a),
+        None => (1, name.strip_prefix('+').unwrap_or(name)),
+    };
+    match (axis, sign) {
+        ("all" | "ALL" | "All" | "Unassigned", 1) if !name.starts_with('+') => Ok(None),
+        ("x" | "X", _) => Ok(Some((0, sign))),
+        ("y" | "Y", _) => Ok(Some((1, sign))),
+        ("z" | "Z", _) => Ok(Some((2, sign))),
+        _ => Err(format!("quadrant '{name}' is not one of all, x, +x, -x, y, +y, -y, z, +z, -z")),
+    }
 }
 
 /// Table 4-1's strength groups.
@@ -289,6 +330,8 @@ pub struct Model {
     pub segments: SegmentLengths,
     /// Total body mass the segment masses stand for, kg (the .osim's, with torso).
     pub body_mass_kg: f64,
+    /// Wrap surfaces the muscle paths use.
+    pub wraps: Vec<WrapCylinder>,
     /// Names of the 35 muscles of a leg, Table A1 order.
     pub muscle_names: Vec<String>,
     pub credit: String,

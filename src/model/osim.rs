@@ -143,6 +143,30 @@ pub struct OsimMuscle {
     /// Pennation angle at optimal fibre length, rad (Hill-type muscles).
     pub pennation_rad: Option<f64>,
     pub path: Vec<OsimPathPoint>,
+    /// The path's PathWraps, in order.
+    pub wraps: Vec<OsimPathWrap>,
+}
+
+#[derive(Clone, Debug)]
+pub struct OsimPathWrap {
+    pub wrap_object: String,
+    /// OpenSim's 1-based first and last path points (-1: the path's ends).
+    pub range: (i32, i32),
+}
+
+/// A wrap object of a body's WrapObjectSet. Only WrapCylinder's dimensions are read;
+/// another type keeps its kind, refused by name where a path uses it.
+#[derive(Clone, Debug)]
+pub struct OsimWrapObject {
+    pub name: String,
+    pub kind: String,
+    pub body: String,
+    pub active: bool,
+    pub translation_m: Vector3<f64>,
+    pub orientation_xyz_rad: Vector3<f64>,
+    pub quadrant: String,
+    pub radius_m: f64,
+    pub length_m: f64,
 }
 
 #[derive(Clone, Debug)]
@@ -159,6 +183,7 @@ pub struct OsimModel {
     pub unsupported_muscles: Vec<Unsupported>,
     /// Enabled constraints of the ConstraintSet.
     pub constraints: Vec<OsimConstraint>,
+    pub wrap_objects: Vec<OsimWrapObject>,
 }
 
 /// OpenSim tag names may hold `::` (`HuntCrossleyForce::ContactParameters`),
@@ -235,6 +260,12 @@ impl OsimModel {
             .filter(|n| n.has_tag_name("Body"))
             .map(parse_body)
             .collect::<Result<Vec<_>, _>>()?;
+        let mut wrap_objects = Vec::new();
+        for b in set_objects(model, "BodySet").filter(|n| n.has_tag_name("Body")).chain(child(model, "Ground")) {
+            for w in set_objects(b, "WrapObjectSet") {
+                wrap_objects.push(parse_wrap_object(w, b.attribute("name").unwrap_or("ground"))?);
+            }
+        }
         let mut joints = Vec::new();
         let mut unsupported_joints = Vec::new();
         for j in set_objects(model, "JointSet") {
@@ -286,7 +317,11 @@ impl OsimModel {
             let coupler = if c.has_tag_name("CoordinateCouplerConstraint") { parse_coupler(c, &cname)? } else { None };
             constraints.push(OsimConstraint { kind: c.tag_name().name().to_string(), name: cname, coordinates, coupler });
         }
-        Ok(OsimModel { name, credits, gravity, bodies, joints, muscles, unsupported_joints, unsupported_muscles, constraints })
+        Ok(OsimModel { name, credits, gravity, bodies, joints, muscles, unsupported_joints, unsupported_muscles, constraints, wrap_objects })
+    }
+
+    pub fn wrap_object(&self, name: &str) -> Option<&OsimWrapObject> {
+        self.wrap_objects.iter().find(|w| w.name == name)
     }
 
     pub fn body(&self, name: &str) -> Option<&OsimBody> {
@@ -386,6 +421,32 @@ fn vec3(n: Node, what: &str) -> Result<Vector3<f64>, OsimError> {
 /// `/bodyset/femur_r` -> `femur_r`; `ground` stays.
 fn body_of_socket(path: &str) -> String {
     path.rsplit('/').next().unwrap_or(path).to_string()
+}
+
+fn parse_wrap_object(w: Node, body: &str) -> Result<OsimWrapObject, OsimError> {
+    let name = w.attribute("name").unwrap_or("").to_string();
+    let kind = w.tag_name().name().to_string();
+    let owner = format!("wrap object {name}");
+    let cylinder = kind == "WrapCylinder";
+    let v3 = |tag: &str| child(w, tag).map(|n| vec3(n, &format!("{owner}/{tag}"))).transpose().map(|v| v.unwrap_or_else(Vector3::zeros));
+    let dimension = |tag: &str| -> Result<f64, OsimError> {
+        let v = scalar(w, tag, &owner)?;
+        if v < 0.0 {
+            return Err(invalid(format!("{owner}/{tag}"), "cannot be negative"));
+        }
+        Ok(v)
+    };
+    Ok(OsimWrapObject {
+        body: body.to_string(),
+        active: child_text(w, "active").is_none_or(|a| a != "false"),
+        translation_m: v3("translation")?,
+        orientation_xyz_rad: v3("xyz_body_rotation")?,
+        quadrant: child_text(w, "quadrant").unwrap_or_else(|| "all".into()),
+        radius_m: if cylinder { dimension("radius")? } else { 0.0 },
+        length_m: if cylinder { dimension("length")? } else { 0.0 },
+        name,
+        kind,
+    })
 }
 
 fn parse_body(b: Node) -> Result<OsimBody, OsimError> {
@@ -560,10 +621,19 @@ fn parse_custom_joint(j: Node) -> Result<OsimJoint, OsimError> {
 fn parse_muscle(m: Node, path: Node) -> Result<OsimMuscle, OsimError> {
     let name = m.attribute("name").unwrap_or("").to_string();
     let owner = format!("muscle {name}");
-    if let Some(w) = child(path, "PathWrapSet").and_then(|s| child(s, "objects")) {
-        if w.children().any(|c| c.is_element()) {
-            return Err(invalid(&owner, "wrap objects are not supported"));
+    let mut wraps = Vec::new();
+    for w in child(path, "PathWrapSet").and_then(|s| child(s, "objects")).into_iter().flat_map(|o| o.children().filter(|c| c.is_element())) {
+        let what = format!("{owner}/{}", w.attribute("name").unwrap_or("PathWrap"));
+        if !w.has_tag_name("PathWrap") {
+            return Err(invalid(&what, format!("{} is not supported", w.tag_name().name())));
         }
+        let wrap_object = child_text(w, "wrap_object").filter(|n| !n.is_empty()).ok_or_else(|| invalid(&what, "missing <wrap_object>"))?;
+        let range = match child(w, "range").map(|r| numbers(r, &what)).transpose()?.as_deref() {
+            None => (-1, -1),
+            Some([a, b]) if a.fract() == 0.0 && b.fract() == 0.0 && a.abs() < 1e6 && b.abs() < 1e6 => (*a as i32, *b as i32),
+            Some(_) => return Err(invalid(&what, "range must be two whole numbers")),
+        };
+        wraps.push(OsimPathWrap { wrap_object, range });
     }
     let max_isometric_force_n = child(m, "max_isometric_force").map(|_| scalar(m, "max_isometric_force", &owner)).transpose()?.unwrap_or(0.0);
     let length = |tag: &str| child(m, tag).map(|_| scalar(m, tag, &owner)).transpose();
@@ -600,7 +670,7 @@ fn parse_muscle(m: Node, path: Node) -> Result<OsimMuscle, OsimError> {
         };
         out.push(OsimPathPoint { name: pname, body, kind });
     }
-    Ok(OsimMuscle { name, max_isometric_force_n, optimal_fiber_length_m, tendon_slack_length_m, pennation_rad, path: out })
+    Ok(OsimMuscle { name, max_isometric_force_n, optimal_fiber_length_m, tendon_slack_length_m, pennation_rad, path: out, wraps })
 }
 
 #[cfg(test)]

@@ -102,6 +102,14 @@ impl Model {
                 }
             }
         }
+        // OpenSim scales a cylinder's offset with its body, its radius with the mean
+        // of the factors across its axis and its length with the factor along it: all s here.
+        for w in out.wraps.iter_mut() {
+            let s = body_factor[w.body.0 as usize];
+            w.frame.translation = Translation3::from(w.frame.translation.vector * s);
+            w.radius_m *= s;
+            w.length_m *= s;
+        }
         for m in out.muscles.iter_mut() {
             for e in m.elements.iter_mut() {
                 for p in e.path.iter_mut() {

@@ -156,7 +156,15 @@ fn build(robot: &urdf_rs::Robot, sc: &Sidecar) -> Result<Model, ModelError> {
             if path.len() < 2 {
                 return Err(err("muscles.json", format!("element {} has fewer than two points", e.osim)));
             }
-            elements.push(Element { osim_name: e.osim.clone(), share: e.share, optimal_fiber_length_m: e.optimal_fiber_length_m, tendon_slack_length_m: e.tendon_slack_length_m, path });
+            let wraps = e
+                .wraps
+                .iter()
+                .map(|w| match sc.wrap_objects.iter().position(|o| o.name == w.wrap_object) {
+                    Some(i) => Ok(PathWrap { wrap: i, range: (w.range[0], w.range[1]) }),
+                    None => Err(err("muscles.json", format!("element {}: no wrap object {}", e.osim, w.wrap_object))),
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            elements.push(Element { osim_name: e.osim.clone(), share: e.share, optimal_fiber_length_m: e.optimal_fiber_length_m, tendon_slack_length_m: e.tendon_slack_length_m, path, wraps });
         }
         let total: f64 = elements.iter().map(|e| e.share).sum();
         if (total - 1.0).abs() > 1e-12 {
@@ -173,7 +181,26 @@ fn build(robot: &urdf_rs::Robot, sc: &Sidecar) -> Result<Model, ModelError> {
     if names_r != names_l {
         return Err(err("muscles.json", "the two legs do not list the same muscles in the same order"));
     }
+    let wraps = sc
+        .wrap_objects
+        .iter()
+        .map(|w| {
+            let what = format!("wrap object {}", w.name);
+            if !(w.radius > 0.0 && w.radius.is_finite() && w.length >= 0.0 && w.length.is_finite()) {
+                return Err(err("muscles.json", format!("{what}: radius must be positive and length not negative")));
+            }
+            Ok(WrapCylinder {
+                name: w.name.clone(),
+                body: body_id(&w.body)?,
+                frame: frame_pose(&w.frame),
+                radius_m: w.radius,
+                length_m: w.length,
+                quadrant: parse_quadrant(&w.quadrant).map_err(|e| err("muscles.json", format!("{what}: {e}")))?,
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     let mut model = Model {
+        wraps,
         bodies,
         joints,
         muscles,
