@@ -66,6 +66,18 @@ pub struct OsimConstraint {
     pub kind: String,
     pub name: String,
     pub coordinates: Vec<String>,
+    /// A CoordinateCouplerConstraint of one independent coordinate: what it imposes.
+    pub coupler: Option<Coupler>,
+}
+
+/// `dependent = scale_factor * function(independent)`, as OpenSim's
+/// CoordinateCouplerConstraint holds it.
+#[derive(Clone, Debug)]
+pub struct Coupler {
+    pub independent: String,
+    pub dependent: String,
+    /// The coupler function with its scale factor applied.
+    pub function: Function,
 }
 
 /// A joint or muscle the reader cannot represent: why, kept until used.
@@ -98,6 +110,8 @@ pub struct OffsetFrame {
 #[derive(Clone, Debug)]
 pub struct OsimJoint {
     pub name: String,
+    /// OpenSim's joint type (`CustomJoint`, `PinJoint`, `WeldJoint`).
+    pub kind: String,
     pub parent: OffsetFrame,
     pub child: OffsetFrame,
     pub coordinates: Vec<OsimCoordinate>,
@@ -126,7 +140,33 @@ pub struct OsimMuscle {
     /// Hill-model optimal fibre length and tendon slack length, m (absent in path-only actuators).
     pub optimal_fiber_length_m: Option<f64>,
     pub tendon_slack_length_m: Option<f64>,
+    /// Pennation angle at optimal fibre length, rad (Hill-type muscles).
+    pub pennation_rad: Option<f64>,
     pub path: Vec<OsimPathPoint>,
+    /// The path's PathWraps, in order.
+    pub wraps: Vec<OsimPathWrap>,
+}
+
+#[derive(Clone, Debug)]
+pub struct OsimPathWrap {
+    pub wrap_object: String,
+    /// OpenSim's 1-based first and last path points (-1: the path's ends).
+    pub range: (i32, i32),
+}
+
+/// A wrap object of a body's WrapObjectSet. Only WrapCylinder's dimensions are read;
+/// another type keeps its kind, refused by name where a path uses it.
+#[derive(Clone, Debug)]
+pub struct OsimWrapObject {
+    pub name: String,
+    pub kind: String,
+    pub body: String,
+    pub active: bool,
+    pub translation_m: Vector3<f64>,
+    pub orientation_xyz_rad: Vector3<f64>,
+    pub quadrant: String,
+    pub radius_m: f64,
+    pub length_m: f64,
 }
 
 #[derive(Clone, Debug)]
@@ -143,6 +183,7 @@ pub struct OsimModel {
     pub unsupported_muscles: Vec<Unsupported>,
     /// Enabled constraints of the ConstraintSet.
     pub constraints: Vec<OsimConstraint>,
+    pub wrap_objects: Vec<OsimWrapObject>,
 }
 
 /// OpenSim tag names may hold `::` (`HuntCrossleyForce::ContactParameters`),
@@ -219,13 +260,20 @@ impl OsimModel {
             .filter(|n| n.has_tag_name("Body"))
             .map(parse_body)
             .collect::<Result<Vec<_>, _>>()?;
+        let mut wrap_objects = Vec::new();
+        for b in set_objects(model, "BodySet").filter(|n| n.has_tag_name("Body")).chain(child(model, "Ground")) {
+            for w in set_objects(b, "WrapObjectSet") {
+                wrap_objects.push(parse_wrap_object(w, b.attribute("name").unwrap_or("ground"))?);
+            }
+        }
         let mut joints = Vec::new();
         let mut unsupported_joints = Vec::new();
         for j in set_objects(model, "JointSet") {
             let jname = j.attribute("name").unwrap_or("?").to_string();
             let parsed = match j.tag_name().name() {
                 "CustomJoint" => parse_custom_joint(j),
-                other => Err(invalid(format!("joint {jname}"), format!("{other} is not supported (only CustomJoint)"))),
+                "PinJoint" | "WeldJoint" => parse_fixed_axis_joint(j),
+                other => Err(invalid(format!("joint {jname}"), format!("{other} is not supported (CustomJoint, PinJoint and WeldJoint are)"))),
             };
             match parsed {
                 Ok(pj) => joints.push(pj),
@@ -265,9 +313,15 @@ impl OsimModel {
                 .map(|b| body_of_socket(&b))
                 .collect();
             coordinates.extend(bodies.into_iter().map(|b| format!("body:{b}")));
-            constraints.push(OsimConstraint { kind: c.tag_name().name().to_string(), name: c.attribute("name").unwrap_or("?").to_string(), coordinates });
+            let cname = c.attribute("name").unwrap_or("?").to_string();
+            let coupler = if c.has_tag_name("CoordinateCouplerConstraint") { parse_coupler(c, &cname)? } else { None };
+            constraints.push(OsimConstraint { kind: c.tag_name().name().to_string(), name: cname, coordinates, coupler });
         }
-        Ok(OsimModel { name, credits, gravity, bodies, joints, muscles, unsupported_joints, unsupported_muscles, constraints })
+        Ok(OsimModel { name, credits, gravity, bodies, joints, muscles, unsupported_joints, unsupported_muscles, constraints, wrap_objects })
+    }
+
+    pub fn wrap_object(&self, name: &str) -> Option<&OsimWrapObject> {
+        self.wrap_objects.iter().find(|w| w.name == name)
     }
 
     pub fn body(&self, name: &str) -> Option<&OsimBody> {
@@ -369,6 +423,32 @@ fn body_of_socket(path: &str) -> String {
     path.rsplit('/').next().unwrap_or(path).to_string()
 }
 
+fn parse_wrap_object(w: Node, body: &str) -> Result<OsimWrapObject, OsimError> {
+    let name = w.attribute("name").unwrap_or("").to_string();
+    let kind = w.tag_name().name().to_string();
+    let owner = format!("wrap object {name}");
+    let cylinder = kind == "WrapCylinder";
+    let v3 = |tag: &str| child(w, tag).map(|n| vec3(n, &format!("{owner}/{tag}"))).transpose().map(|v| v.unwrap_or_else(Vector3::zeros));
+    let dimension = |tag: &str| -> Result<f64, OsimError> {
+        let v = scalar(w, tag, &owner)?;
+        if v < 0.0 {
+            return Err(invalid(format!("{owner}/{tag}"), "cannot be negative"));
+        }
+        Ok(v)
+    };
+    Ok(OsimWrapObject {
+        body: body.to_string(),
+        active: child_text(w, "active").is_none_or(|a| a != "false"),
+        translation_m: v3("translation")?,
+        orientation_xyz_rad: v3("xyz_body_rotation")?,
+        quadrant: child_text(w, "quadrant").unwrap_or_else(|| "all".into()),
+        radius_m: if cylinder { dimension("radius")? } else { 0.0 },
+        length_m: if cylinder { dimension("length")? } else { 0.0 },
+        name,
+        kind,
+    })
+}
+
 fn parse_body(b: Node) -> Result<OsimBody, OsimError> {
     let name = b.attribute("name").unwrap_or("").to_string();
     let owner = format!("body {name}");
@@ -400,6 +480,13 @@ fn parse_function(holder: Node, owner: &str) -> Result<Function, OsimError> {
             let x = numbers(required(f, "x", owner)?, owner)?;
             let y = numbers(required(f, "y", owner)?, owner)?;
             SimmSpline::new(x, y).map(Function::SimmSpline).map_err(|e| invalid(owner, e))
+        }
+        "PolynomialFunction" => {
+            let coefficients = numbers(required(f, "coefficients", owner)?, owner)?;
+            if coefficients.is_empty() || coefficients.iter().any(|c| !c.is_finite()) {
+                return Err(invalid(owner, "PolynomialFunction needs at least one finite coefficient"));
+            }
+            Ok(Function::Polynomial { coefficients })
         }
         "MultiplierFunction" => {
             let factor = scalar(f, "scale", owner)?;
@@ -434,11 +521,7 @@ fn parse_offset_frame(joint: Node, socket: &str, owner: &str) -> Result<OffsetFr
     }
 }
 
-fn parse_custom_joint(j: Node) -> Result<OsimJoint, OsimError> {
-    let name = j.attribute("name").unwrap_or("").to_string();
-    let owner = format!("joint {name}");
-    let parent = parse_offset_frame(j, "socket_parent_frame", &owner)?;
-    let child_frame = parse_offset_frame(j, "socket_child_frame", &owner)?;
+fn parse_coordinates(j: Node) -> Result<Vec<OsimCoordinate>, OsimError> {
     let mut coordinates = Vec::new();
     if let Some(cs) = child(j, "coordinates") {
         for c in cs.children().filter(|c| c.has_tag_name("Coordinate")) {
@@ -453,6 +536,56 @@ fn parse_custom_joint(j: Node) -> Result<OsimJoint, OsimError> {
             coordinates.push(OsimCoordinate { name: cname, range_rad: (r[0], r[1]), default_rad, locked });
         }
     }
+    Ok(coordinates)
+}
+
+/// A PinJoint (rotation about the joint frame's z) or WeldJoint (none) as the
+/// SpatialTransform a CustomJoint would give it.
+fn parse_fixed_axis_joint(j: Node) -> Result<OsimJoint, OsimError> {
+    let name = j.attribute("name").unwrap_or("").to_string();
+    let owner = format!("joint {name}");
+    let kind = j.tag_name().name().to_string();
+    let parent = parse_offset_frame(j, "socket_parent_frame", &owner)?;
+    let child_frame = parse_offset_frame(j, "socket_child_frame", &owner)?;
+    let coordinates = parse_coordinates(j)?;
+    let expected = if kind == "PinJoint" { 1 } else { 0 };
+    if coordinates.len() != expected {
+        return Err(invalid(&owner, format!("a {kind} has {expected} coordinate(s), found {}", coordinates.len())));
+    }
+    let zero = |axis: Vector3<f64>| TransformAxis { axis, coordinate: None, function: Function::Constant { value: 0.0 } };
+    let first = match coordinates.first() {
+        Some(c) => TransformAxis { axis: Vector3::z(), coordinate: Some(c.name.clone()), function: Function::Linear { slope: 1.0, intercept: 0.0 } },
+        None => zero(Vector3::z()),
+    };
+    Ok(OsimJoint {
+        name,
+        kind,
+        parent,
+        child: child_frame,
+        coordinates,
+        rotations: [first, zero(Vector3::x()), zero(Vector3::y())],
+        translations: [zero(Vector3::x()), zero(Vector3::y()), zero(Vector3::z())],
+    })
+}
+
+fn parse_coupler(c: Node, name: &str) -> Result<Option<Coupler>, OsimError> {
+    let owner = format!("CoordinateCouplerConstraint {name}");
+    let independent: Vec<String> = child_text(c, "independent_coordinate_names").unwrap_or_default().split_whitespace().map(String::from).collect();
+    let (Some(dependent), [independent]) = (child_text(c, "dependent_coordinate_name"), independent.as_slice()) else {
+        // Several independent coordinates: kept as a plain constraint, refused where it matters.
+        return Ok(None);
+    };
+    let function = parse_function(required(c, "coupled_coordinates_function", &owner)?, &owner)?;
+    let scale = child(c, "scale_factor").map(|_| scalar(c, "scale_factor", &owner)).transpose()?.unwrap_or(1.0);
+    Ok(Some(Coupler { independent: independent.clone(), dependent, function: function.scaled(scale) }))
+}
+
+fn parse_custom_joint(j: Node) -> Result<OsimJoint, OsimError> {
+    let name = j.attribute("name").unwrap_or("").to_string();
+    let owner = format!("joint {name}");
+    let parent = parse_offset_frame(j, "socket_parent_frame", &owner)?;
+    let child_frame = parse_offset_frame(j, "socket_child_frame", &owner)?;
+    let coordinates = parse_coordinates(j)?;
     let st = required(j, "SpatialTransform", &owner)?;
     let mut axes = Vec::new();
     for (i, tname) in ["rotation1", "rotation2", "rotation3", "translation1", "translation2", "translation3"].iter().enumerate() {
@@ -482,20 +615,30 @@ fn parse_custom_joint(j: Node) -> Result<OsimJoint, OsimError> {
     let mut next = || it.next().unwrap();
     let rotations = [next(), next(), next()];
     let translations = [next(), next(), next()];
-    Ok(OsimJoint { name, parent, child: child_frame, coordinates, rotations, translations })
+    Ok(OsimJoint { name, kind: "CustomJoint".into(), parent, child: child_frame, coordinates, rotations, translations })
 }
 
 fn parse_muscle(m: Node, path: Node) -> Result<OsimMuscle, OsimError> {
     let name = m.attribute("name").unwrap_or("").to_string();
     let owner = format!("muscle {name}");
-    if let Some(w) = child(path, "PathWrapSet").and_then(|s| child(s, "objects")) {
-        if w.children().any(|c| c.is_element()) {
-            return Err(invalid(&owner, "wrap objects are not supported"));
+    let mut wraps = Vec::new();
+    for w in child(path, "PathWrapSet").and_then(|s| child(s, "objects")).into_iter().flat_map(|o| o.children().filter(|c| c.is_element())) {
+        let what = format!("{owner}/{}", w.attribute("name").unwrap_or("PathWrap"));
+        if !w.has_tag_name("PathWrap") {
+            return Err(invalid(&what, format!("{} is not supported", w.tag_name().name())));
         }
+        let wrap_object = child_text(w, "wrap_object").filter(|n| !n.is_empty()).ok_or_else(|| invalid(&what, "missing <wrap_object>"))?;
+        let range = match child(w, "range").map(|r| numbers(r, &what)).transpose()?.as_deref() {
+            None => (-1, -1),
+            Some([a, b]) if a.fract() == 0.0 && b.fract() == 0.0 && a.abs() < 1e6 && b.abs() < 1e6 => (*a as i32, *b as i32),
+            Some(_) => return Err(invalid(&what, "range must be two whole numbers")),
+        };
+        wraps.push(OsimPathWrap { wrap_object, range });
     }
     let max_isometric_force_n = child(m, "max_isometric_force").map(|_| scalar(m, "max_isometric_force", &owner)).transpose()?.unwrap_or(0.0);
     let length = |tag: &str| child(m, tag).map(|_| scalar(m, tag, &owner)).transpose();
     let (optimal_fiber_length_m, tendon_slack_length_m) = (length("optimal_fiber_length")?, length("tendon_slack_length")?);
+    let pennation_rad = length("pennation_angle_at_optimal")?;
     let points = required(path, "PathPointSet", &owner).and_then(|s| required(s, "objects", &owner))?;
     let mut out = Vec::new();
     for p in points.children().filter(|c| c.is_element()) {
@@ -527,7 +670,7 @@ fn parse_muscle(m: Node, path: Node) -> Result<OsimMuscle, OsimError> {
         };
         out.push(OsimPathPoint { name: pname, body, kind });
     }
-    Ok(OsimMuscle { name, max_isometric_force_n, optimal_fiber_length_m, tendon_slack_length_m, path: out })
+    Ok(OsimMuscle { name, max_isometric_force_n, optimal_fiber_length_m, tendon_slack_length_m, pennation_rad, path: out, wraps })
 }
 
 #[cfg(test)]
