@@ -39,8 +39,20 @@ for _ in range(1000):
 json.dump({"requests": reqs}, open(sys.argv[1] + "/whole.json", "w"))
 json.dump({"requests": reqs, "fields": ["max_activation", "muscles.force_N", "muscles.activation"]}, open(sys.argv[1] + "/fields.json", "w"))
 PY
-rss() { awk '/VmRSS/ {print $2}' /proc/$PID/status; }
-( while kill -0 $PID 2>/dev/null; do echo "$(date +%s.%N) $(rss)"; sleep 0.02; done ) >"$WORK/rss.txt" 2>/dev/null &
+# One sampling process that reads /proc itself: a shell loop forking date/awk/sleep every
+# 20 ms cost ~0.2 of a core, taken from the server it measures.
+python3 - "$PID" >"$WORK/rss.txt" 2>/dev/null <<'PY' &
+import sys, time
+pid = sys.argv[1]
+try:
+    while True:
+        with open(f"/proc/{pid}/status") as f:
+            kb = next(l.split()[1] for l in f if l.startswith("VmRSS"))
+        print(f"{time.time():.6f} {kb}", flush=True)
+        time.sleep(0.02)
+except (FileNotFoundError, ProcessLookupError, StopIteration):
+    pass
+PY
 SAMPLER=$!
 sleep 1
 # The server's CPU time so far (user + system), seconds.
