@@ -7,6 +7,8 @@
 //! the model's coordinate ranges, both legs). The models themselves are read
 //! from `../shared` (never committed).
 
+mod cli_common;
+
 use legforce::geometry::{muscle_geometry, LegPosture, Workspace};
 use legforce::model::import::{import, MuscleMap};
 use legforce::model::osim::OsimModel;
@@ -109,4 +111,44 @@ fn paths_over_several_wrap_surfaces_are_left_out_or_refused_by_name() {
     map.muscles = serde_json::from_value(serde_json::json!([{ "name": "gastrocnemius", "strength_N": 1000.0, "pcsa_cm2": 10.0, "pennation_deg": 10.0, "group": null, "elements": [{ "osim": "gasmed" }] }])).unwrap();
     let e = import(&model, &map, source()).err().unwrap().to_string();
     assert!(e.contains("muscle gasmed_r: its path wraps over 2 surfaces (GasMed_at_shank_r, Gastroc_at_condyles_r)"), "{e}");
+}
+
+/// `import-osim` with the generic map, then `moment-arms` and a generic load case
+/// (`predict` with `loads`) on the imported Rajagopal 2016 model through `--model`;
+/// the study's task requests are refused naming the reason.
+#[test]
+fn moment_arms_and_a_generic_load_case_run_on_an_imported_rajagopal_model() {
+    let Some(osim) = shared_model("Rajagopal2016.osim") else { return };
+    let dir = std::env::temp_dir().join(format!("legforce-rajagopal-{}", std::process::id()));
+    let out = dir.join("rajagopal2016");
+    let map = root().join("musculoskeletal/maps/generic_legs.json");
+    let (code, stdout, err) = cli_common::outcome_code(&cli_common::command().args(["import-osim", "--osim"]).arg(&osim).arg("--map").arg(&map).arg("--out").arg(&out).output().unwrap());
+    assert_eq!(code, 0, "{err}");
+    assert!(stdout.contains("76 muscles (38 per leg)") && stdout.contains("muscle gasmed left out"), "{stdout}");
+    let model = out.to_str().unwrap();
+    // Rajagopal's knee_angle is positive in flexion (0 to 120 degrees).
+    let posture = r#"{"hip_flexion":60,"hip_adduction":-5,"hip_rotation":0,"knee_angle":70,"ankle_angle":20,"subtalar_angle":0}"#;
+    let (code, stdout, err) = cli_common::outcome_code(&cli_common::with_stdin(&["moment-arms", "--input", "-", "--model", model], &format!(r#"{{"side":"right","postures":[{posture}]}}"#)));
+    assert_eq!(code, 0, "{err}");
+    let v: Value = serde_json::from_str(&stdout).unwrap();
+    assert_eq!(v["muscles"].as_array().unwrap().len(), 38);
+    let r = &v["results"][0]["moment_arm_m"];
+    // Knee flexion positive: the vasti (over the patella the coupler drives) extend it, the hamstrings flex it.
+    assert!(r["vaslat"]["knee_angle"].as_f64().unwrap() < -0.02, "{}", r["vaslat"]);
+    assert!(r["semiten"]["knee_angle"].as_f64().unwrap() > 0.02, "{}", r["semiten"]);
+    assert!(r["soleus"]["ankle_angle"].as_f64().unwrap() < -0.02 && r["soleus"]["knee_angle"].as_f64().unwrap() == 0.0);
+    let case = format!(
+        r#"{{"posture":{{"convention":"model","right":{posture}}},"loads":[{{"side":"right","body":"calcn","point_m":[0.12,-0.01,0.0],"force_N":[-300.0,200.0,0.0],"moment_Nm":[0.0,0.0,10.0]}}],"supports":["hip_adduction","hip_rotation"],"gravity":false}}"#
+    );
+    let (code, stdout, err) = cli_common::outcome_code(&cli_common::with_stdin(&["predict", "--input", "-", "--model", model], &case));
+    assert_eq!(code, 0, "{err}");
+    let v: Value = serde_json::from_str(&stdout).unwrap();
+    let muscles = v["muscles"].as_array().unwrap();
+    assert_eq!(muscles.len(), 38);
+    assert!(v["within_strength"].as_bool().unwrap() && muscles.iter().any(|m| m["force_N"].as_f64().unwrap() > 10.0));
+    let task = r#"{"task":"one_foot_braking","posture":{"convention":"seed","hip_flexion":121.5,"hip_abduction":94.6,"knee":144.3,"ankle":88.7},"pedal":{"force_x_N":603.1,"force_y_N":347.6,"torque_z_Nm":33.6}}"#;
+    let (code, stdout, err) = cli_common::outcome_code(&cli_common::with_stdin(&["predict", "--input", "-", "--model", model], task));
+    assert_ne!(code, 0);
+    assert!(stdout.is_empty() && err.contains("task: a task request (the study's braking and bracing) is defined on the study's Delp (1990) model"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -378,6 +378,21 @@ impl Model {
         self.leg(c.side).ranges_rad[c.index]
     }
 
+    /// Ok for the study's Delp (1990) model, whose 35 Table A1 muscles the study's
+    /// tasks, EMG channels and strength tuning are defined on; otherwise why `what`
+    /// cannot run on this model (one imported with a generic map).
+    pub fn require_study_muscles(&self, what: &str) -> Result<(), String> {
+        let study = &crate::subjects::MODEL_MUSCLES;
+        if self.muscle_names.len() == study.len() && study.iter().all(|m| self.muscle_names.iter().any(|n| n == m)) {
+            return Ok(());
+        }
+        Err(format!(
+            "{what} is defined on the study's Delp (1990) model and its 35 Table A1 muscles; this model has {} muscles per leg under its own names ({}, ...): it answers moment-arms and generic load cases (loads, without emg) only",
+            self.muscle_names.len(),
+            self.muscle_names.iter().take(3).cloned().collect::<Vec<_>>().join(", ")
+        ))
+    }
+
     /// The muscle of a leg by Table A1 name.
     pub fn muscle_index(&self, side: Side, name: &str) -> Option<usize> {
         self.leg(side).muscles.iter().copied().find(|&m| self.muscles[m].name == name)

@@ -31,6 +31,11 @@ pub fn predict(model: &Model, request: &PredictionRequest) -> Result<Prediction,
 /// studies of the model itself that load it outside the study's conventions
 /// (the validation report's sign flips). The model-dependent checks still apply.
 pub fn predict_case(model: &Model, request: &PredictionRequest) -> Result<Prediction, FieldError> {
+    match request {
+        PredictionRequest::Task(_) => model.require_study_muscles("a task request (the study's braking and bracing)").map_err(|r| FieldError::new("task", r))?,
+        PredictionRequest::LoadCase(l) if l.emg.is_some() => model.require_study_muscles("emg (the study's EMG channels)").map_err(|r| FieldError::new("emg", r))?,
+        PredictionRequest::LoadCase(_) => {}
+    }
     let (scaled, case) = request.load_case(model)?;
     let mut ws = Workspace::new(&scaled);
     let solution = solve(&scaled, &case, &mut ws, &RecruitSettings::default()).map_err(|e| FieldError::new("(problem)", e.to_string()))?;

@@ -271,6 +271,7 @@ fn check_channel(ci: &ChannelInput) -> Result<(TestName, f64), String> {
 
 /// Tune one subject (see the module documentation). `base` is the unscaled model.
 pub fn tune(base: &Model, input: &TuningInput) -> Result<TuningResult, FieldError> {
+    base.require_study_muscles("strength tuning").map_err(|r| FieldError::new("(model)", r))?;
     let scaled = base
         .scaled(&input.segments, Some(input.mass_kg))
         .map_err(|e| FieldError::new("segments", FieldError::from(e).reason))?;
