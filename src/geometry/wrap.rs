@@ -13,6 +13,11 @@
 //! passes with several wraps, the swap of the first two after an inside
 //! point). The tangent points then ride on the cylinder's body, as OpenSim's
 //! PathWrapPoints do, which is how its MomentArmSolver applies the tension.
+//!
+//! One surface per path is exact (1e-10 m against OpenSim 4.6). The several-surface
+//! branches are kept as OpenSim has them, but their tangent points settle up to
+//! 0.25 mm from OpenSim's (moment arms 0.6 mm apart), so the importer refuses such
+//! paths (`import::several_wraps`) and they are never reached from an imported model.
 
 use crate::model::{Element, Model, PathWrap, WrapCylinder};
 use nalgebra::{Isometry3, Point3, Rotation3, Unit, Vector3};
@@ -156,14 +161,16 @@ fn wrap_line(c: &WrapCylinder, p1: &Vector3<f64>, p2: &Vector3<f64>, single: boo
         }
         let alpha = angle_between(&(r1a - p11), &(r2b - p22));
         let beta = angle_between(&(r1b - p11), &(r2a - p22));
+        // OpenSim tests `alpha > beta`; a NaN takes its else branch.
+        let a_longer = alpha > beta;
         // Which candidates lie on the active side; when r1's do not decide, r2's do.
         let (first_a, far) = match (on(&r1a), on(&r1b)) {
-            (true, true) | (false, false) if on(&r2a) => (false, !(alpha > beta)),
-            (true, true) => (true, alpha > beta),
-            (true, false) => (true, alpha > beta),
-            (false, true) => (false, !(alpha > beta)),
-            (false, false) if on(&r2b) => (true, alpha > beta),
-            (false, false) => (alpha > beta, true),
+            (true, true) | (false, false) if on(&r2a) => (false, !a_longer),
+            (true, true) => (true, a_longer),
+            (true, false) => (true, a_longer),
+            (false, true) => (false, !a_longer),
+            (false, false) if on(&r2b) => (true, a_longer),
+            (false, false) => (a_longer, true),
         };
         (r1, r2) = if first_a { (r1a, r2b) } else { (r1b, r2a) };
         far_side_wrap = far;

@@ -93,7 +93,7 @@ fn build(robot: &urdf_rs::Robot, sc: &Sidecar) -> Result<Model, ModelError> {
             list.iter()
                 .map(|a| {
                     let v = Vector3::new(a.axis[0], a.axis[1], a.axis[2]);
-                    if !(v.norm() > 0.0) {
+                    if v.norm() == 0.0 || !v.norm().is_finite() {
                         return Err(err("muscles.json", format!("{}: zero axis", what())));
                     }
                     Ok(JointAxis { axis: Unit::new_normalize(v), coordinate: a.coordinate.as_deref().map(coord).transpose()?, function: a.function.clone() })
