@@ -151,4 +151,9 @@ fn moment_arms_and_a_generic_load_case_run_on_an_imported_rajagopal_model() {
     assert_ne!(code, 0);
     assert!(stdout.is_empty() && err.contains("task: a task request (the study's braking and bracing) is defined on the study's Delp (1990) model"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
+    // Strength tuning is the study's too.
+    let model = load(&osim, &generic_map());
+    let subject: Value = serde_json::from_str(&std::fs::read_to_string(root().join("subjects/subject01.json")).unwrap()).unwrap();
+    let e = legforce::tuning::tune_value(&model, &subject).unwrap_err();
+    assert!(e.field == "(model)" && e.reason.starts_with("strength tuning is defined on the study's Delp (1990) model"), "{e}");
 }
