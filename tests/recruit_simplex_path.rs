@@ -10,7 +10,7 @@
 
 mod common;
 
-use common::{leg_problem, minmax_by_simplex, Rng, Spec};
+use common::{leg_problem, level_by_simplex, minmax_by_simplex, Rng, Spec};
 use legforce::recruit::{solve, Contact, RecruitSettings, RecruitStatus, RecruitmentProblem};
 use nalgebra::DVector;
 
@@ -88,6 +88,23 @@ struct Tally {
     unpolished: usize,
     worst_unpolished: f64,
     reasons: Vec<String>,
+    /// Lexicographic (every tenth problem): compared, skipped (Clarabel's side not solved or
+    /// with a fallback note), level LPs run by the simplex and certified, group splits that differ
+    /// from Clarabel's, worst level and activation differences (of the top level).
+    lex_compared: usize,
+    lex_skipped: usize,
+    /// The simplex side not solved or with a fallback note (and the first notes).
+    lex_fast_fallback: usize,
+    lex_notes: Vec<String>,
+    lex_levels: usize,
+    lex_certified: usize,
+    lex_groups_differ: usize,
+    lex_worst_level: f64,
+    /// Deeper levels against the oracle (of the top level), and comparisons skipped because
+    /// Clarabel's levels were more than 1e-6 of the top level from the simplex's.
+    lex_worst_oracle: f64,
+    lex_levels_apart: usize,
+    lex_worst_activation: f64,
 }
 
 fn sweep(seed: u64, count: usize) -> Tally {
@@ -123,6 +140,9 @@ fn sweep(seed: u64, count: usize) -> Tally {
         t.certified += 1;
         assert!(!ra.stages.iter().any(|s| s.name == "minmax-lp"), "#{k}: a certified level is not solved again");
         assert_eq!(ra.status, RecruitStatus::Solved, "#{k}: {}", ra.status);
+        if k % 10 == 0 {
+            lexicographic(&p, lp, k, &mut t);
+        }
         let beta = ra.levels[0];
         let scale = lp.abs().max(1e-12);
         let d_oracle = (beta - lp).abs() / scale;
@@ -170,6 +190,72 @@ fn sweep(seed: u64, count: usize) -> Tally {
         assert!(!ra.polished || ra.max_activation >= beta * (1.0 - 1e-12) - 1e-15 && ra.max_activation <= cap + 1e-15, "#{k}: max activation {} outside [{beta}, {cap}]", ra.max_activation);
     }
     t
+}
+
+/// The lexicographic criterion on the same problem, each level LP by the simplex (the
+/// default) and by Clarabel: every level is the oracle's within 1e-9 (of the top level for
+/// the deeper ones); where Clarabel finds the same groups and levels (within 1e-6), the
+/// activations (an unpolished interior-point stage 2 on both sides) agree within 1e-3.
+fn lexicographic(p: &RecruitmentProblem, lp: f64, k: usize, t: &mut Tally) {
+    let p = p.clone().with_criterion(legforce::recruit::Criterion::MinMaxLexicographic);
+    let ra = solve(&p, &RecruitSettings::default()).unwrap();
+    let rb = solve(&p, &RecruitSettings { lp_fast_path: false, ..RecruitSettings::default() }).unwrap();
+    if !ra.status.is_solved() || ra.fallback.is_some() {
+        t.lex_fast_fallback += 1;
+        if t.lex_notes.len() < 4 {
+            t.lex_notes.push(format!("{}: {:?}", ra.status, ra.fallback));
+        }
+        return;
+    }
+    if !rb.status.is_solved() || rb.fallback.is_some() {
+        t.lex_skipped += 1;
+        return;
+    }
+    t.lex_compared += 1;
+    let certified = ra.stages.iter().filter(|s| s.name.starts_with("lex-level-") && s.name.ends_with("-simplex")).count();
+    let all = ra.stages.iter().filter(|s| s.name.starts_with("lex-level-") && s.name.ends_with("-simplex")).filter(|s| s.status == "Certified").count();
+    t.lex_levels += certified;
+    t.lex_certified += all;
+    if ra.stages[0].status == "Certified" {
+        let d = (ra.levels[0] - lp).abs() / lp.abs().max(1e-12);
+        assert!(d <= 1e-9, "lexicographic #{k}: level 1 {} vs the oracle {lp} ({d:.2e})", ra.levels[0]);
+    }
+    // Every deeper level against the oracle, with the earlier groups held under their caps
+    // as the solver holds them (levels at the floor hold every remaining muscle unsplit).
+    let settings = RecruitSettings::default();
+    let cap = |level: f64| level * (1.0 + settings.level_rel_tol) + settings.level_abs_tol;
+    let top = ra.levels[0].max(1e-9);
+    let mut group = vec![usize::MAX; p.n_muscles()];
+    for (j, members) in ra.level_groups.iter().enumerate() {
+        for &i in members {
+            group[i] = j;
+        }
+    }
+    for (j, &level) in ra.levels.iter().enumerate().skip(1) {
+        if level <= settings.level_abs_tol.max(settings.lex_floor_rel * ra.levels[0]) {
+            continue;
+        }
+        let held: Vec<Option<f64>> = (0..p.n_muscles()).map(|i| (group[i] < j).then(|| cap(ra.levels[group[i]]))).collect();
+        let oracle = level_by_simplex(&p, &held).unwrap_or_else(|| panic!("lexicographic #{k}: level {} infeasible for the oracle", j + 1));
+        let d = (level - oracle).abs() / top;
+        t.lex_worst_oracle = t.lex_worst_oracle.max(d);
+        assert!(d <= 1e-9, "lexicographic #{k}: level {} is {level}, the oracle's {oracle} ({d:.2e} of the top level)", j + 1);
+    }
+    if ra.level_groups != rb.level_groups {
+        t.lex_groups_differ += 1;
+        return;
+    }
+    // Clarabel's deeper levels are accurate to ~1e-5 of the top level (tests/recruit_vs_lp.rs):
+    // recorded; the activations are compared where its levels are the simplex's to 1e-6.
+    let d = ra.levels.iter().zip(&rb.levels).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max) / top;
+    t.lex_worst_level = t.lex_worst_level.max(d);
+    if d > 1e-6 {
+        t.lex_levels_apart += 1;
+        return;
+    }
+    let da = ra.activations.iter().zip(rb.activations.iter()).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max) / top;
+    t.lex_worst_activation = t.lex_worst_activation.max(da);
+    assert!(da <= 1e-3, "lexicographic #{k}: activations differ by {da:.2e} of the level");
 }
 
 #[test]

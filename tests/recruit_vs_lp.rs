@@ -34,7 +34,7 @@ fn check(criterion: Criterion) {
         if !r.polished {
             unpolished += 1;
         }
-        if r.stages.iter().any(|s| s.status != "Solved" && s.status != "AlmostSolved") {
+        if r.stages.iter().any(|s| !matches!(s.status.as_str(), "Solved" | "AlmostSolved" | "Certified")) {
             troubled += 1;
         }
         let rel = (r.max_activation - lp).abs() / lp;
@@ -127,7 +127,8 @@ fn lexicographic_levels_match_the_simplex_level_by_level() {
         let r = solve(&p, &settings).unwrap();
         assert_eq!(r.status, RecruitStatus::Solved, "problem {k}: {}", r.status);
         for (s, st) in r.stages.iter().enumerate() {
-            let failed = st.status != "Solved" && st.status != "AlmostSolved";
+            // (a certified simplex stage is an answer; one that declined hands the level to Clarabel)
+            let failed = !matches!(st.status.as_str(), "Solved" | "AlmostSolved" | "Certified") && !st.name.ends_with("-simplex");
             let retried = r.stages.get(s + 1).is_some_and(|next| next.name == format!("{}-relaxed", st.name) && next.status == "Solved");
             assert!(!failed || retried || r.fallback.is_some(), "problem {k}: stage {} ended {} but the result has no fallback note", st.name, st.status);
         }

@@ -1,6 +1,12 @@
 //! Lexicographic min/max (AnyBody's equal-activation groups).
 //!
-//! Stage k solves the level LP of `minmax.rs` over the muscles not yet held. Each
+//! Stage k solves the level LP of `minmax.rs` over the muscles not yet held, by the
+//! certified simplex (`simplex.rs`) when `lp_fast_path` is on and it certifies, else by
+//! Clarabel as below. The simplex's certificate gives exact multipliers `mu_i` of the
+//! `a_i <= beta` rows, so a muscle is at the level in every optimal solution when
+//! `mu_i > 1e-9` (complementary slackness), is not when it is below the level at the
+//! simplex's optimum, and is verified (`lex-verify`) when it is at the level with a zero
+//! multiplier (degenerate). Each
 //! earlier stage's muscles form a group held by `a_i <= level_g (1 + level_rel_tol) +
 //! level_abs_tol`.
 //! The muscles that are at the new level `beta_k` in *every* optimal solution are then
@@ -44,6 +50,82 @@ fn least_activation(sc: &Scaled, ub: &[f64], groups: &[(Vec<usize>, f64)], i: us
     (v, out.info)
 }
 
+/// The borderline muscles (each with the guess that stands if its LP fails) that are at
+/// level `beta` in every optimal solution: their least activation over the optimal set
+/// (`lex-verify`) is `>= beta (1 - verify_rel_tol)`.
+fn verify(sc: &Scaled, free: &[bool], beta: f64, gcaps: &[(Vec<usize>, f64)], borderline: &[(usize, bool)], settings: &RecruitSettings, stages: &mut Vec<StageInfo>) -> Vec<usize> {
+    if borderline.is_empty() {
+        return Vec::new();
+    }
+    let c = cap(beta, settings);
+    let ub_opt: Vec<f64> = (0..sc.n).map(|i| if free[i] { sc.upper[i].min(c) } else { sc.upper[i] }).collect();
+    let mut at = Vec::new();
+    for &(i, guess) in borderline {
+        let (least, info) = least_activation(sc, &ub_opt, gcaps, i, settings);
+        stages.push(info);
+        let at_level = match least {
+            Some(v) => v >= beta * (1.0 - settings.verify_rel_tol) - settings.level_abs_tol,
+            None => guess,
+        };
+        if at_level {
+            at.push(i);
+        }
+    }
+    at
+}
+
+/// Multiplier of a level row above which the certified simplex's muscle is at the level
+/// in every optimal solution (the multipliers are O(1): they sum to 1).
+const TIGHT_DUAL: f64 = 1e-9;
+
+/// A level LP by the certified simplex (`simplex.rs`), if on: the level, its point and
+/// the muscles at it in every optimal solution (complementary slackness against the
+/// certificate's multipliers; a muscle at the level with a zero multiplier is verified by
+/// `lex-verify`). `None`, with the stage saying why, when it does not certify.
+/// `first_level`: level 1, once solved.
+fn simplex_level(sc: &Scaled, gcaps: &[(Vec<usize>, f64)], free: &[bool], first_level: Option<f64>, settings: &RecruitSettings, name: &str, stages: &mut Vec<StageInfo>) -> Option<(f64, Vec<f64>, Vec<f64>, Vec<usize>)> {
+    if !settings.lp_fast_path {
+        return None;
+    }
+    let start = std::time::Instant::now();
+    let mut ub = sc.upper.clone();
+    for (members, c) in gcaps {
+        for &i in members {
+            ub[i] = ub[i].min(*c);
+        }
+    }
+    let answer = super::simplex::level(sc, &ub, free);
+    let time_us = start.elapsed().as_micros() as u64;
+    let level = match answer {
+        Ok(level) => {
+            stages.push(StageInfo { name: format!("{name}-simplex"), status: "Certified".into(), iterations: level.pivots, time_us });
+            level
+        }
+        Err(why) => {
+            stages.push(StageInfo { name: format!("{name}-simplex"), status: format!("NotCertified: {why}; Clarabel solves the stage"), iterations: 0, time_us });
+            return None;
+        }
+    };
+    let beta = level.beta;
+    // (as below: a level at or below this fraction of the first holds every remaining muscle)
+    let floor = settings.level_abs_tol.max(settings.lex_floor_rel * first_level.unwrap_or(beta));
+    let free_muscles = (0..sc.n).filter(|&i| free[i]);
+    let mut tight: Vec<usize>;
+    if beta <= floor {
+        tight = free_muscles.collect();
+    } else {
+        tight = free_muscles.clone().filter(|&i| level.level_duals[i] > TIGHT_DUAL).collect();
+        let borderline: Vec<(usize, bool)> = free_muscles.clone().filter(|&i| level.level_duals[i] <= TIGHT_DUAL && level.activations[i] >= beta).map(|i| (i, false)).collect();
+        tight.extend(verify(sc, free, beta, gcaps, &borderline, settings, stages));
+        if tight.is_empty() {
+            // every multiplier is zero only if the level is 0 (below the floor); keep one
+            // muscle per level all the same
+            tight.extend(free_muscles.max_by(|&i, &j| level.level_duals[i].total_cmp(&level.level_duals[j])));
+        }
+    }
+    Some((beta, level.activations, level.contacts, tight))
+}
+
 pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSettings) -> Run {
     let n = sc.n;
     let mut held = vec![false; n];
@@ -60,6 +142,17 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
         }
         let name = format!("lex-level-{}", stage + 1);
         let mut gcaps = capped(&groups, settings);
+        if let Some((beta, point, contacts, mut tight)) = simplex_level(sc, &gcaps, &free, levels.first().copied(), settings, &name, &mut stages) {
+            last = Some(point);
+            last_contacts = (sc.n_contact() > 0).then_some(contacts);
+            levels.push(beta);
+            tight.sort_unstable();
+            for &i in &tight {
+                held[i] = true;
+            }
+            groups.push((tight, beta));
+            continue;
+        }
         let (mut model, mut out, mut rows) = level_lp(sc, &sc.upper, &gcaps, &free, settings, &name);
         stages.push(out.info.clone());
         if stage > 0 && out.outcome() == Outcome::Infeasible {
@@ -122,21 +215,8 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
                     borderline.push((i, ratio));
                 }
             }
-            if !borderline.is_empty() {
-                let c = cap(beta, settings);
-                let ub_opt: Vec<f64> = (0..n).map(|i| if free[i] { sc.upper[i].min(c) } else { sc.upper[i] }).collect();
-                for (i, ratio) in borderline {
-                    let (least, info) = least_activation(sc, &ub_opt, &gcaps, i, settings);
-                    stages.push(info);
-                    let at_level = match least {
-                        Some(v) => v >= beta * (1.0 - settings.verify_rel_tol) - settings.level_abs_tol,
-                        None => ratio >= 1.0,
-                    };
-                    if at_level {
-                        tight.push(i);
-                    }
-                }
-            }
+            let borderline: Vec<(usize, bool)> = borderline.into_iter().map(|(i, ratio)| (i, ratio >= 1.0)).collect();
+            tight.extend(verify(sc, &free, beta, &gcaps, &borderline, settings, &mut stages));
             if tight.is_empty() {
                 if let Some((i, _)) = best {
                     tight.push(i);

@@ -44,6 +44,10 @@ pub(crate) struct Level {
     /// All contact variables (scaled units; tangential ones zero).
     pub contacts: Vec<f64>,
     pub pivots: u32,
+    /// The certificate's multiplier of each level row `a_i <= beta` (0 for the muscles
+    /// without one): `mu_i > 0` means `a_i = beta` in every optimal solution
+    /// (complementary slackness against this dual optimum).
+    pub level_duals: Vec<f64>,
 }
 
 #[derive(Clone, Copy, PartialEq, Debug)]
@@ -770,7 +774,7 @@ impl<'a> Walk<'a> {
         for v in c.iter_mut() {
             *v = v.max(0.0);
         }
-        Ok(Level { beta: beta.max(0.0), activations: a, contacts: c, pivots: self.pivots })
+        Ok(Level { beta: beta.max(0.0), activations: a, contacts: c, pivots: self.pivots, level_duals: mu })
     }
 }
 
