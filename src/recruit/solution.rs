@@ -80,7 +80,7 @@ pub struct Recruitment {
     pub max_activation: f64,
     /// Solved and beta <= 1 + strength_tol.
     pub within_strength: bool,
-    /// Interior-point iterations summed over the stages.
+    /// Iterations summed over the stages (interior-point iterations, simplex pivots, dual Newton steps).
     pub iterations: u32,
     /// Wall time of the whole call, microseconds.
     pub solve_time_us: u64,
