@@ -7,7 +7,7 @@
 
 use super::kinematics::point_rates;
 use super::Workspace;
-use crate::model::{BodyId, Model, PointKind, Side, N_COORD};
+use crate::model::{BodyId, Model, Side, N_COORD};
 use nalgebra::{Point3, Vector3};
 
 /// Standard gravity, m/s^2, along world -Y.
@@ -40,7 +40,7 @@ pub fn generalized_forces(model: &Model, ws: &Workspace, side: Side, loads: &[Lo
         let rates = point_rates(model, ws, body, &p_world);
         for k in 0..N_COORD {
             if mask & (1 << k) != 0 {
-                q[k] += rates[k].dot(f) + ws.axes[k].dot(m);
+                q[k] += rates[k].dot(f) + ws.rates[body.0 as usize][k].omega.dot(m);
             }
         }
     };
@@ -78,7 +78,7 @@ const ANKLE: usize = 4; // ankle_angle: talus, calcaneus, toes
 /// Returns (all forces, muscle tension alone). `forces_n` are the muscle
 /// forces of `side` in Table A1 order. Requires `forward_kinematics` for `side`.
 pub fn joint_reactions(model: &Model, ws: &Workspace, side: Side, q: &super::LegPosture, loads: &[Load], with_gravity: bool, forces_n: &[f64]) -> (JointReactions, JointReactions) {
-    let inside = |b: BodyId, k: usize| model.coordinate_mask[b.0 as usize] & (1 << k) != 0;
+    let inside = |b: BodyId, k: usize| model.distal_mask[b.0 as usize] & (1 << k) != 0;
     let mut external = [Vector3::zeros(); 3];
     let mut muscular = [Vector3::zeros(); 3];
     for (j, k) in [HIP, KNEE, ANKLE].into_iter().enumerate() {
@@ -120,17 +120,10 @@ pub fn joint_reactions(model: &Model, ws: &Workspace, side: Side, q: &super::Leg
     )
 }
 
-/// World positions of an element's active path points, with their bodies.
+/// World positions of an element's current path (active points and wrap
+/// tangent points), with their bodies.
 pub fn active_points(model: &Model, ws: &Workspace, e: &crate::model::Element, q: &super::LegPosture) -> Vec<(BodyId, Point3<f64>)> {
-    e.path
-        .iter()
-        .filter(|p| super::muscles::is_active(&p.kind, q))
-        .map(|p| {
-            let local = match &p.kind {
-                PointKind::Fixed { location_m } | PointKind::Conditional { location_m, .. } => *location_m,
-                PointKind::Moving { .. } => super::muscles::moving_location(model, &p.kind, q),
-            };
-            (p.body, ws.frames[p.body.0 as usize] * Point3::from(local))
-        })
-        .collect()
+    let mut path = Vec::with_capacity(e.path.len() + 2 * e.wraps.len());
+    super::muscles::current_path(model, &ws.frames, e, q, &mut path);
+    path.iter().map(|p| (p.body, p.world)).collect()
 }
