@@ -195,7 +195,7 @@ fn sweep(seed: u64, count: usize) -> Tally {
 /// The lexicographic criterion on the same problem, each level LP by the simplex (the
 /// default) and by Clarabel: every level is the oracle's within 1e-9 (of the top level for
 /// the deeper ones); where Clarabel finds the same groups and levels (within 1e-6), the
-/// activations (an unpolished interior-point stage 2 on both sides) agree within 1e-3.
+/// activations agree within 1e-3 (the last stage's caps differ by the levels' differences).
 fn lexicographic(p: &RecruitmentProblem, lp: f64, k: usize, t: &mut Tally) {
     let p = p.clone().with_criterion(legforce::recruit::Criterion::MinMaxLexicographic);
     let ra = solve(&p, &RecruitSettings::default()).unwrap();
