@@ -34,7 +34,7 @@ fn check(criterion: Criterion) {
         if !r.polished {
             unpolished += 1;
         }
-        if r.stages.iter().any(|s| s.status != "Solved" && s.status != "AlmostSolved") {
+        if r.stages.iter().any(|s| !matches!(s.status.as_str(), "Solved" | "AlmostSolved" | "Certified")) {
             troubled += 1;
         }
         let rel = (r.max_activation - lp).abs() / lp;
