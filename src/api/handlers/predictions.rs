@@ -151,24 +151,33 @@ pub async fn batch(_: ReadAccess, State(app): State<AppState>, JsonBody(body): J
     let (tx, rx) = tokio::sync::mpsc::channel::<Bytes>(window);
     let fields: Option<Arc<[Field]>> = fields.map(Arc::from);
     tokio::spawn(async move {
-        let mut todo = requests.into_iter().enumerate();
+        let mut todo = requests.into_iter().enumerate().peekable();
         let mut running = std::collections::VecDeque::new();
         let mut out = b"{\"results\":[".to_vec();
         loop {
             while running.len() < window {
-                let Some((i, r)) = todo.next() else { break };
+                let Some(first) = todo.next() else { break };
+                // A run of items without stored data goes to a solver thread as one group; an
+                // item with `subject_id` is a group of its own (it reads the store first).
+                let mut group = vec![first];
+                if !needs_store(&group[0].1) {
+                    while group.len() < GROUP && todo.peek().is_some_and(|(_, r)| !needs_store(r)) {
+                        group.extend(todo.next());
+                    }
+                }
+                let indices: Vec<usize> = group.iter().map(|(i, _)| *i).collect();
                 let (app, fields) = (app.clone(), fields.clone());
-                running.push_back((i, tokio::spawn(async move { batch_item_json(&app, i, r, fields).await })));
+                running.push_back((indices, tokio::spawn(async move { batch_group_json(&app, group, fields).await })));
             }
-            let Some((i, next)) = running.pop_front() else { break };
-            let item = match next.await {
+            let Some((indices, next)) = running.pop_front() else { break };
+            let items = match next.await {
                 Ok(json) => json,
-                Err(e) => item_json(i, Err(ApiError::Internal(format!("batch item: {e}"))), fields.as_deref()),
+                Err(e) => join_items(indices.iter().map(|&i| item_json(i, Err(ApiError::Internal(format!("batch item: {e}"))), fields.as_deref()))),
             };
             if !out.ends_with(b"[") {
                 out.push(b',');
             }
-            out.extend_from_slice(&item);
+            out.extend_from_slice(&items);
             if tx.send(Bytes::from(std::mem::take(&mut out))).await.is_err() {
                 // The client has gone: stop solving for it.
                 running.iter().for_each(|(_, h)| h.abort());
@@ -185,31 +194,64 @@ pub async fn batch(_: ReadAccess, State(app): State<AppState>, JsonBody(body): J
     Ok(([(header::CONTENT_TYPE, "application/json")], Body::from_stream(chunks)).into_response())
 }
 
-/// One batch item as JSON text. An item that names no stored subject (nothing to read
-/// from the store) is parsed, solved and written on the solver thread, so that the async
-/// workers only move bytes; the others resolve their stored data first, as the single
-/// route does. Either way the item is what `POST /v1/predictions` would answer.
-async fn batch_item_json(app: &AppState, i: usize, body: Value, fields: Option<Arc<[Field]>>) -> Vec<u8> {
-    if body.get("subject_id").is_some() {
+/// Items a solver thread takes at once from a batch. Each hand-off between threads costs
+/// wake-ups that left the solver threads idle about half the time with one item per
+/// hand-off (measured: the blocking threads used 1.06 of the 2 cores); a group of 8 holds
+/// a CPU permit for ~1 ms.
+const GROUP: usize = 8;
+
+/// An item that reads the store (a stored subject's dimensions, profile or session).
+fn needs_store(body: &Value) -> bool {
+    body.get("subject_id").is_some()
+}
+
+/// Items' JSON texts joined as array elements.
+fn join_items(items: impl Iterator<Item = Vec<u8>>) -> Vec<u8> {
+    let mut out = Vec::new();
+    for item in items {
+        if !out.is_empty() {
+            out.push(b',');
+        }
+        out.extend_from_slice(&item);
+    }
+    out
+}
+
+/// A group of batch items as JSON array elements. Items that name no stored subject are
+/// parsed, solved and written on one solver thread, one after the other, so that the
+/// async workers only move bytes; an item with `subject_id` (alone in its group) resolves
+/// its stored data first, as the single route does. Either way each item is what
+/// `POST /v1/predictions` would answer.
+async fn batch_group_json(app: &AppState, mut group: Vec<(usize, Value)>, fields: Option<Arc<[Field]>>) -> Vec<u8> {
+    if group.len() == 1 && needs_store(&group[0].1) {
+        let (i, body) = group.pop().expect("one item");
         let r = predict_one(app, body).await;
         return item_json(i, r, fields.as_deref());
     }
+    let indices: Vec<usize> = group.iter().map(|(i, _)| *i).collect();
     let (predict, metrics) = (app.engine.predict, app.metrics.clone());
     let on_solver = {
         let fields = fields.clone();
         app.cpu(move |model| {
-            let solved = (|| -> Result<Prediction, ApiError> {
-                let req: PredictionRequest = from_value(body)?;
-                req.validate()?;
-                let out = predict(model, &req)?;
-                metrics.observe_prediction(&out);
-                Ok(out)
-            })();
-            item_json(i, solved, fields.as_deref())
+            join_items(group.into_iter().map(|(i, body)| {
+                let solved = (|| -> Result<Prediction, ApiError> {
+                    let req: PredictionRequest = from_value(body)?;
+                    req.validate()?;
+                    let out = predict(model, &req)?;
+                    metrics.observe_prediction(&out);
+                    Ok(out)
+                })();
+                item_json(i, solved, fields.as_deref())
+            }))
         })
         .await
     };
-    on_solver.unwrap_or_else(|e| item_json(i, Err(e), fields.as_deref()))
+    // The pool refused (shutting down) or the group's thread failed: every item says so.
+    let each = |e: &ApiError| match e {
+        ApiError::Unavailable(why) => ApiError::Unavailable(why.clone()),
+        other => ApiError::Internal(format!("{other:?}")),
+    };
+    on_solver.unwrap_or_else(|e| join_items(indices.iter().map(|&i| item_json(i, Err(each(&e)), fields.as_deref()))))
 }
 
 fn item_json(i: usize, r: Result<Prediction, ApiError>, fields: Option<&[Field]>) -> Vec<u8> {
