@@ -134,7 +134,8 @@ fn the_lexicographic_min_norm_stage_by_the_dual_path_is_exact_and_no_longer_than
                 worst_clarabel_residual = worst_clarabel_residual.max(rb.residual_norm / scale);
                 // A point that misses its caps by v or the loads by r (relative) can be shorter
                 // than the exact minimum by up to the problem's sensitivity times that; the
-                // lexicographic stages' sensitivity is up to ~4.5e4 (docs/recruitment.md), so 1e5.
+                // lexicographic stages' sensitivity was measured up to 2,848 (docs/recruitment.md's
+                // table) and 45,149 (issue 19's audit), so 1e5.
                 let gap = (ra.activations.norm() - rb.activations.norm()) / rb.activations.norm();
                 worst_norm_gap = worst_norm_gap.max(gap);
                 let viol = |r: &legforce::recruit::Recruitment| r.level_groups.iter().zip(&r.levels).flat_map(|(g, l)| g.iter().map(move |&k| (k, *l))).map(|(k, l)| r.activations[k] - cap(l)).fold(f64::NEG_INFINITY, f64::max);
