@@ -29,7 +29,7 @@
 //! is false).
 
 use super::conic::{ConicModel, Outcome};
-use super::minmax::{activations_of, add_groups, cap, failed_status, level_lp, min_norm};
+use super::minmax::{activations_of, add_groups, cap, capped_upper, failed_status, level_lp, min_norm};
 use super::problem::RecruitmentProblem;
 use super::scaling::Scaled;
 use super::settings::RecruitSettings;
@@ -84,28 +84,7 @@ const TIGHT_DUAL: f64 = 1e-9;
 /// `lex-verify`). `None`, with the stage saying why, when it does not certify.
 /// `first_level`: level 1, once solved.
 fn simplex_level(sc: &Scaled, gcaps: &[(Vec<usize>, f64)], free: &[bool], first_level: Option<f64>, settings: &RecruitSettings, name: &str, stages: &mut Vec<StageInfo>) -> Option<(f64, Vec<f64>, Vec<f64>, Vec<usize>)> {
-    if !settings.lp_fast_path {
-        return None;
-    }
-    let start = std::time::Instant::now();
-    let mut ub = sc.upper.clone();
-    for (members, c) in gcaps {
-        for &i in members {
-            ub[i] = ub[i].min(*c);
-        }
-    }
-    let answer = super::simplex::level(sc, &ub, free);
-    let time_us = start.elapsed().as_micros() as u64;
-    let level = match answer {
-        Ok(level) => {
-            stages.push(StageInfo { name: format!("{name}-simplex"), status: "Certified".into(), iterations: level.pivots, time_us });
-            level
-        }
-        Err(why) => {
-            stages.push(StageInfo { name: format!("{name}-simplex"), status: format!("NotCertified: {why}; Clarabel solves the stage"), iterations: 0, time_us });
-            return None;
-        }
-    };
+    let level = super::minmax::simplex_level(sc, &capped_upper(sc, gcaps), free, &format!("{name}-simplex"), settings, stages)?;
     let beta = level.beta;
     // (as below: a level at or below this fraction of the first holds every remaining muscle)
     let floor = settings.level_abs_tol.max(settings.lex_floor_rel * first_level.unwrap_or(beta));
@@ -233,13 +212,7 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
     let level_groups: Vec<Vec<usize>> = groups.iter().map(|(m, _)| m.clone()).collect();
     // The groups' caps are upper bounds of their members, so the certified dual path takes
     // the stage as it takes min/max's; Clarabel when it declines.
-    let mut ub = sc.upper.clone();
-    for (members, c) in &gcaps {
-        for &i in members {
-            ub[i] = ub[i].min(*c);
-        }
-    }
-    if let Some((a, y)) = super::minmax::dual_min_norm(sc, &ub, last_contacts.as_deref(), settings, &mut stages) {
+    if let Some((a, y)) = super::minmax::dual_min_norm(sc, &capped_upper(sc, &gcaps), last_contacts.as_deref(), settings, &mut stages) {
         return Run { activations: Some(a), contacts: Some(y), status: RecruitStatus::Solved, stages, levels, polished: false, fallback, level_groups };
     }
     let (soc_model, soc) = min_norm(sc, &sc.upper, &gcaps, settings, "min-norm-soc");

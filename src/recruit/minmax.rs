@@ -100,25 +100,42 @@ fn fast_min_norm(sc: &Scaled, beta: f64, ub: &[f64], settings: &RecruitSettings,
     polish_point(sc, ub, &model, &out, 2)
 }
 
-/// Stage 2 by the certified dual path (`dual.rs`), if on; its stage says whether it
-/// certified and, if not, why Clarabel solves the stage instead.
-pub(crate) fn dual_min_norm(sc: &Scaled, ub: &[f64], contact_guess: Option<&[f64]>, settings: &RecruitSettings, stages: &mut Vec<StageInfo>) -> Option<(Vec<f64>, Vec<f64>)> {
-    if !settings.dual_fast_path {
+/// A certified fast path's stage, timed and recorded: `Certified` with its iterations, or
+/// `NotCertified: <why>` (the caller then solves the stage with Clarabel). `None` when the
+/// path is off or declines.
+fn certified_stage<T>(on: bool, name: &str, stages: &mut Vec<StageInfo>, solve: impl FnOnce() -> Result<T, String>, iterations: impl Fn(&T) -> u32) -> Option<T> {
+    if !on {
         return None;
     }
     let start = std::time::Instant::now();
-    let answer = super::dual::min_norm(sc, ub, contact_guess);
+    let answer = solve();
     let time_us = start.elapsed().as_micros() as u64;
     match answer {
-        Ok(cert) => {
-            stages.push(StageInfo { name: "min-norm-dual".into(), status: "Certified".into(), iterations: cert.newton_steps, time_us });
-            Some((cert.activations, cert.contacts))
+        Ok(found) => {
+            stages.push(StageInfo { name: name.into(), status: "Certified".into(), iterations: iterations(&found), time_us });
+            Some(found)
         }
         Err(why) => {
-            stages.push(StageInfo { name: "min-norm-dual".into(), status: format!("NotCertified: {why}; Clarabel solves the stage"), iterations: 0, time_us });
+            stages.push(StageInfo { name: name.into(), status: format!("NotCertified: {why}; Clarabel solves the stage"), iterations: 0, time_us });
             None
         }
     }
+}
+
+/// Stage 2 by the certified dual path (`dual.rs`), if on.
+pub(crate) fn dual_min_norm(sc: &Scaled, ub: &[f64], contact_guess: Option<&[f64]>, settings: &RecruitSettings, stages: &mut Vec<StageInfo>) -> Option<(Vec<f64>, Vec<f64>)> {
+    certified_stage(settings.dual_fast_path, "min-norm-dual", stages, || super::dual::min_norm(sc, ub, contact_guess), |c| c.newton_steps).map(|c| (c.activations, c.contacts))
+}
+
+/// The upper bounds with each group's cap on its members.
+pub(crate) fn capped_upper(sc: &Scaled, groups: &Groups) -> Vec<f64> {
+    let mut ub = sc.upper.clone();
+    for (members, c) in groups {
+        for &i in members {
+            ub[i] = ub[i].min(*c);
+        }
+    }
+    ub
 }
 
 /// The level cap held in later stages.
@@ -180,25 +197,10 @@ pub(crate) fn activations_of(out: &StageOutcome, n: usize) -> Option<Vec<f64>> {
     }
 }
 
-/// Stage 1 by the certified simplex (`simplex.rs`), if on; its stage says whether it
-/// certified and, if not, why Clarabel solves the stage instead.
-fn simplex_level(sc: &Scaled, settings: &RecruitSettings, stages: &mut Vec<StageInfo>) -> Option<super::simplex::Level> {
-    if !settings.lp_fast_path {
-        return None;
-    }
-    let start = std::time::Instant::now();
-    let answer = super::simplex::level(sc, &sc.upper, &vec![true; sc.n]);
-    let time_us = start.elapsed().as_micros() as u64;
-    match answer {
-        Ok(level) => {
-            stages.push(StageInfo { name: "minmax-simplex".into(), status: "Certified".into(), iterations: level.pivots, time_us });
-            Some(level)
-        }
-        Err(why) => {
-            stages.push(StageInfo { name: "minmax-simplex".into(), status: format!("NotCertified: {why}; Clarabel solves the stage"), iterations: 0, time_us });
-            None
-        }
-    }
+/// A level LP by the certified simplex (`simplex.rs`), if on: `ub` the caps, `free` the
+/// muscles with an `a_i <= beta` row.
+pub(crate) fn simplex_level(sc: &Scaled, ub: &[f64], free: &[bool], name: &str, settings: &RecruitSettings, stages: &mut Vec<StageInfo>) -> Option<super::simplex::Level> {
+    certified_stage(settings.lp_fast_path, name, stages, || super::simplex::level(sc, ub, free), |l| l.pivots)
 }
 
 /// Stage 1's answer: the level with its point and contact variables (scaled units, if
@@ -211,7 +213,7 @@ pub(crate) enum StageOne {
 /// Stage 1, the min/max level LP over every muscle: the certified simplex first, Clarabel
 /// when it is off or declines.
 pub(crate) fn stage_one(sc: &Scaled, settings: &RecruitSettings, stages: &mut Vec<StageInfo>) -> StageOne {
-    if let Some(level) = simplex_level(sc, settings, stages) {
+    if let Some(level) = simplex_level(sc, &sc.upper, &vec![true; sc.n], "minmax-simplex", settings, stages) {
         return StageOne::Solved { beta: level.beta, point: Some(level.activations), contacts: (sc.n_contact() > 0).then_some(level.contacts) };
     }
     let free = vec![true; sc.n];
