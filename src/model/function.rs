@@ -5,7 +5,13 @@
 //! through the first and last four knots; linear extrapolation outside the
 //! knots with the end slope). Matching it knot for knot is what makes the
 //! knee translation and the quadriceps insertions agree with OpenSim to
-//! machine precision rather than to a spline-fit tolerance.
+//! machine precision rather than to a spline-fit tolerance. OpenSim 4.6 reads
+//! a `NaturalCubicSpline` as a `SimmSpline` (its object registry maps the old
+//! name to the new class), and so does the importer.
+//!
+//! `PiecewiseLinear` is OpenSim's `PiecewiseLinearFunction`: straight lines
+//! between the knots, extended beyond them with the first and the last
+//! segment's slope.
 
 use serde::{Deserialize, Serialize};
 
@@ -17,6 +23,8 @@ pub enum Function {
     /// y = slope * x + intercept (OpenSim `LinearFunction` coefficients `slope intercept`).
     Linear { slope: f64, intercept: f64 },
     SimmSpline(SimmSpline),
+    /// OpenSim `PiecewiseLinearFunction`.
+    PiecewiseLinear(PiecewiseLinear),
     /// `factor * inner(x)`: what OpenSim's scaling does to a translation function.
     Scaled { factor: f64, inner: Box<Function> },
     /// OpenSim `PolynomialFunction`: coefficients from the highest power down.
@@ -33,6 +41,7 @@ impl Function {
             Function::Constant { value } => *value,
             Function::Linear { slope, intercept } => slope * x + intercept,
             Function::SimmSpline(s) => s.value(x),
+            Function::PiecewiseLinear(s) => s.value(x),
             Function::Scaled { factor, inner } => factor * inner.value(x),
             Function::Polynomial { coefficients } => coefficients.iter().fold(0.0, |acc, c| acc * x + c),
             Function::Composed { outer, inner } => outer.value(inner.value(x)),
@@ -45,6 +54,7 @@ impl Function {
             Function::Constant { .. } => 0.0,
             Function::Linear { slope, .. } => *slope,
             Function::SimmSpline(s) => s.derivative(x),
+            Function::PiecewiseLinear(s) => s.derivative(x),
             Function::Scaled { factor, inner } => factor * inner.derivative(x),
             Function::Polynomial { coefficients } => {
                 let n = coefficients.len();
@@ -60,6 +70,7 @@ impl Function {
             Function::Constant { .. } => true,
             Function::Linear { slope, .. } => *slope == 0.0,
             Function::SimmSpline(_) => false,
+            Function::PiecewiseLinear(s) => s.y.iter().all(|y| *y == s.y[0]),
             Function::Scaled { inner, .. } => inner.is_constant(),
             Function::Polynomial { coefficients } => coefficients.len() <= 1 || coefficients[..coefficients.len() - 1].iter().all(|c| *c == 0.0),
             Function::Composed { outer, inner } => outer.is_constant() || inner.is_constant(),
@@ -111,18 +122,45 @@ impl TryFrom<SplineKnots> for SimmSpline {
     }
 }
 
+/// The knots OpenSim's interpolating functions can evaluate: at least two, finite,
+/// x strictly increasing (OpenSim does not check; its binary search assumes it).
+fn check_knots(kind: &str, x: &[f64], y: &[f64]) -> Result<(), String> {
+    let n = x.len();
+    if n < 2 || y.len() != n {
+        return Err(format!("a {kind} needs at least 2 knots and as many y as x (got {} x, {} y)", n, y.len()));
+    }
+    if x.iter().chain(y.iter()).any(|v| !v.is_finite()) {
+        return Err(format!("{kind} knots must be finite"));
+    }
+    if x.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(format!("{kind} x must be strictly increasing"));
+    }
+    Ok(())
+}
+
+/// Index k of the interval [x_k, x_k+1] holding `t` (OpenSim's binary search, which
+/// decides which side's polynomial a knot gets, hence its derivative there).
+fn interval(x: &[f64], t: f64) -> usize {
+    let n = x.len();
+    if t >= x[n - 1] {
+        return n - 1;
+    }
+    let (mut i, mut j) = (0usize, n);
+    loop {
+        let k = (i + j) / 2;
+        if t < x[k] {
+            j = k;
+        } else if t > x[k + 1] {
+            i = k;
+        } else {
+            return k;
+        }
+    }
+}
+
 impl SimmSpline {
     pub fn new(x: Vec<f64>, y: Vec<f64>) -> Result<Self, String> {
-        let n = x.len();
-        if n < 2 || y.len() != n {
-            return Err(format!("a SimmSpline needs at least 2 knots and as many y as x (got {} x, {} y)", n, y.len()));
-        }
-        if x.iter().chain(y.iter()).any(|v| !v.is_finite()) {
-            return Err("SimmSpline knots must be finite".into());
-        }
-        if x.windows(2).any(|w| w[1] <= w[0]) {
-            return Err("SimmSpline x must be strictly increasing".into());
-        }
+        check_knots("SimmSpline", &x, &y)?;
         let (b, c, d) = fmm_coefficients(&x, &y);
         Ok(SimmSpline { x, y, b, c, d })
     }
@@ -131,23 +169,8 @@ impl SimmSpline {
         (&self.x, &self.y)
     }
 
-    /// Index k of the interval [x_k, x_k+1] holding `t` (OpenSim's binary search).
     fn interval(&self, t: f64) -> usize {
-        let n = self.x.len();
-        if t >= self.x[n - 1] {
-            return n - 1;
-        }
-        let (mut i, mut j) = (0usize, n);
-        loop {
-            let k = (i + j) / 2;
-            if t < self.x[k] {
-                j = k;
-            } else if t > self.x[k + 1] {
-                i = k;
-            } else {
-                return k;
-            }
-        }
+        interval(&self.x, t)
     }
 
     pub fn value(&self, t: f64) -> f64 {
@@ -174,6 +197,67 @@ impl SimmSpline {
         let k = self.interval(t);
         let dx = t - self.x[k];
         self.b[k] + dx * (2.0 * self.c[k] + 3.0 * dx * self.d[k])
+    }
+}
+
+/// OpenSim's `PiecewiseLinearFunction`: knots `x` (strictly increasing) and values `y`;
+/// the slopes are derived on construction and not serialized.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "SplineKnots", into = "SplineKnots")]
+pub struct PiecewiseLinear {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    /// Slope of segment k; the last knot takes the last segment's, which is also the
+    /// slope beyond it (PiecewiseLinearFunction::calcCoefficients).
+    slope: Vec<f64>,
+}
+
+impl From<PiecewiseLinear> for SplineKnots {
+    fn from(s: PiecewiseLinear) -> Self {
+        SplineKnots { x: s.x, y: s.y }
+    }
+}
+
+impl TryFrom<SplineKnots> for PiecewiseLinear {
+    type Error = String;
+    fn try_from(k: SplineKnots) -> Result<Self, String> {
+        PiecewiseLinear::new(k.x, k.y)
+    }
+}
+
+impl PiecewiseLinear {
+    pub fn new(x: Vec<f64>, y: Vec<f64>) -> Result<Self, String> {
+        check_knots("PiecewiseLinearFunction", &x, &y)?;
+        // OpenSim divides by at least its TINY_NUMBER, 1e-7.
+        let mut slope: Vec<f64> = x.windows(2).zip(y.windows(2)).map(|(x, y)| (y[1] - y[0]) / (x[1] - x[0]).max(1e-7)).collect();
+        slope.push(slope[slope.len() - 1]);
+        Ok(PiecewiseLinear { x, y, slope })
+    }
+
+    pub fn knots(&self) -> (&[f64], &[f64]) {
+        (&self.x, &self.y)
+    }
+
+    /// The knot a segment starts at and its slope: the first segment's below the knots,
+    /// the last knot's (the last segment's) above them, OpenSim's search in between.
+    fn segment(&self, t: f64) -> usize {
+        let n = self.x.len();
+        if t < self.x[0] {
+            0
+        } else if t > self.x[n - 1] {
+            n - 1
+        } else {
+            interval(&self.x, t)
+        }
+    }
+
+    pub fn value(&self, t: f64) -> f64 {
+        let k = self.segment(t);
+        self.y[k] + (t - self.x[k]) * self.slope[k]
+    }
+
+    pub fn derivative(&self, t: f64) -> f64 {
+        self.slope[self.segment(t)]
     }
 }
 

@@ -10,7 +10,7 @@
 //! convert them; OpenSim's `::`-qualified tag names (e.g.
 //! `HuntCrossleyForce::ContactParametersSet`) are read.
 
-use super::function::{Function, SimmSpline};
+use super::function::{Function, PiecewiseLinear, SimmSpline};
 use nalgebra::{Matrix3, Vector3};
 use roxmltree::{Document, Node};
 use thiserror::Error;
@@ -476,10 +476,18 @@ fn parse_function(holder: Node, owner: &str) -> Result<Function, OsimError> {
                 _ => Err(invalid(owner, "LinearFunction needs two coefficients")),
             }
         }
-        "SimmSpline" => {
+        // OpenSim 4.6 registers NaturalCubicSpline as an alias of SimmSpline: it loads
+        // as a SimmSpline, with SimmSpline's coefficients (measured in
+        // tests/opensim_functions.rs).
+        "SimmSpline" | "NaturalCubicSpline" => {
             let x = numbers(required(f, "x", owner)?, owner)?;
             let y = numbers(required(f, "y", owner)?, owner)?;
             SimmSpline::new(x, y).map(Function::SimmSpline).map_err(|e| invalid(owner, e))
+        }
+        "PiecewiseLinearFunction" => {
+            let x = numbers(required(f, "x", owner)?, owner)?;
+            let y = numbers(required(f, "y", owner)?, owner)?;
+            PiecewiseLinear::new(x, y).map(Function::PiecewiseLinear).map_err(|e| invalid(owner, e))
         }
         "PolynomialFunction" => {
             let coefficients = numbers(required(f, "coefficients", owner)?, owner)?;
