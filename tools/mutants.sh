@@ -18,8 +18,12 @@
 #   MUTANTS_OUT         output directory (default mutants.out; git-ignored).
 #   CARGO_TARGET_DIR    honoured (cargo-mutants builds in a copy of the tree).
 #   MUTANTS_RETRY=1     test again only the mutants an earlier run of the same target
-#                       missed or timed out (after new tests), into OUT/TARGET-retry;
-#                       the report then counts the earlier run with the retry's outcomes.
+#                       missed or timed out (after new tests), into OUT/TARGET-retry,
+#                       with the module's slow tests added (below); the report then
+#                       counts the earlier run with the retry's outcomes.
+#   MUTANTS_DIFF=REV    only mutants on lines changed since the git revision REV
+#                       (cargo mutants --in-diff): the habit for a change, minutes
+#                       instead of hours. E.g. MUTANTS_DIFF=origin/main tools/mutants.sh recruit
 #   MUTANTS_SKIP_BASELINE=1  do not build and test the unmutated tree first (saves its
 #                       build, 1.5 to 2 min; only when its tests are known to pass).
 #   MUTANTS_REPORT_ONLY=1  print the report of the runs in MUTANTS_OUT, run nothing.
@@ -52,6 +56,15 @@ tests_for() {
     tuning) echo "tuning emg_to_tuning validation_report --lib" ;;
     emg) echo "--lib emg_synthetic emg_fixture emg_real_signals" ;;
     *) return 1 ;;
+  esac
+}
+# Two tiers: every mutant runs the fast set above; only the survivors (MUTANTS_RETRY=1)
+# also run these, which take 10 to 60 s each and would multiply a full run's time.
+slow_tests_for() {
+  case "$1" in
+    recruit) echo "recruit_simplex_path recruit_dual_criteria recruit_dual_path lexicographic_sweep" ;;
+    geometry) echo "opensim_legs model_import" ;;
+    *) echo "" ;;
   esac
 }
 # .cargo/mutants.toml's examine_globs name the whole core, and cargo-mutants adds any -f
@@ -140,6 +153,11 @@ for target in "$@"; do
     case " $(echo $keep) " in *" $f "*) ;; *) args+=(-e "$f") ;; esac
   done
   [ -n "${MUTANTS_RE:-}" ] && args+=(--re "$MUTANTS_RE")
+  if [ -n "${MUTANTS_DIFF:-}" ]; then
+    git diff "$MUTANTS_DIFF" -- src > "$OUT/in.diff"
+    args+=(--in-diff "$OUT/in.diff")
+  fi
+  [ "${MUTANTS_RETRY:-}" = 1 ] && tests="$tests $(slow_tests_for "$mod")"
   for t in $tests; do
     case "$t" in --*) args+=("--cargo-arg=$t") ;; *) args+=("--cargo-arg=--test=$t") ;; esac
   done
