@@ -50,7 +50,7 @@ OUT=${MUTANTS_OUT:-mutants.out}
 # mutant several times over; the closed cases and the simplex comparisons cover the same code.
 tests_for() {
   case "$1" in
-    recruit) echo "recruit_closed_cases recruit_edges recruit_contacts recruit_vs_lp recruit_emg recruit_geometry_vs_lp predict" ;;
+    recruit) echo "recruit_closed_cases recruit_edges recruit_contacts recruit_vs_lp recruit_emg recruit_geometry_vs_lp recruit_fast_paths predict" ;;
     geometry) echo "geometry_vs_opensim statics moment_arm_definition geometry_edges recruit_geometry_vs_lp predict" ;;
     tasks) echo "predict contract_ranges recruit_geometry_vs_lp seat export_fe" ;;
     tuning) echo "tuning emg_to_tuning validation_report --lib" ;;
