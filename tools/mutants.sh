@@ -157,7 +157,13 @@ for target in "$@"; do
     git diff "$MUTANTS_DIFF" -- src > "$OUT/in.diff"
     args+=(--in-diff "$OUT/in.diff")
   fi
-  [ "${MUTANTS_RETRY:-}" = 1 ] && tests="$tests $(slow_tests_for "$mod")"
+  if [ "${MUTANTS_RETRY:-}" = 1 ]; then
+    tests="$tests $(slow_tests_for "$mod")"
+    # The sweeps at a tenth of their CI size (their own knobs): a mutant that breaks a
+    # fast path breaks it on most problems, and a full sweep at the mutants profile's
+    # opt-level 1 takes minutes per mutant.
+    export LEGFORCE_SIMPLEX_SWEEP=${LEGFORCE_SIMPLEX_SWEEP:-1000} LEGFORCE_DUAL_SWEEP=${LEGFORCE_DUAL_SWEEP:-500} LEGFORCE_SWEEP=${LEGFORCE_SWEEP:-2000}
+  fi
   for t in $tests; do
     case "$t" in --*) args+=("--cargo-arg=$t") ;; *) args+=("--cargo-arg=--test=$t") ;; esac
   done
