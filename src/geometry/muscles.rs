@@ -122,8 +122,11 @@ fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture
     let mut path = std::mem::take(&mut ws.path);
     current_path(model, &ws.frames, e, q, &mut path);
     ws.point_rates.clear();
+    // OpenSim applies the tension at a tangent point's current location but takes
+    // the segments' directions from the ground positions it cached (`world`); the
+    // two differ only on paths over several wrap surfaces (see `wrap::apply`).
     for p in &path {
-        let r = point_rates(model, ws, p.body, &p.world);
+        let r = point_rates(model, ws, p.body, &p.fresh);
         ws.point_rates.push(r);
     }
     let mut length = 0.0;
@@ -145,7 +148,10 @@ fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture
         let (ma, mb) = (model.coordinate_mask[a], model.coordinate_mask[b]);
         for k in 0..N_COORD {
             let mut rel = pb.local_rate[k] - pa.local_rate[k];
-            if ma & mb & (1 << k) == 0 || ws.rates[a][k] != ws.rates[b][k] {
+            // Not with a cached tangent point: its segment's direction is not that of
+            // the points the tension is applied at, so a rigid motion of both ends does
+            // work (OpenSim's small hip moment arms of the gastrocnemii).
+            if ma & mb & (1 << k) == 0 || ws.rates[a][k] != ws.rates[b][k] || pa.fresh != pa.world || pb.fresh != pb.world {
                 rel += ws.point_rates[i][k] - ws.point_rates[i - 1][k];
             }
             dl[k] += u.dot(&rel);
