@@ -14,10 +14,18 @@
 //! point). The tangent points then ride on the cylinder's body, as OpenSim's
 //! PathWrapPoints do, which is how its MomentArmSolver applies the tension.
 //!
-//! One surface per path is exact (1e-10 m against OpenSim 4.6). The several-surface
-//! branches are kept as OpenSim has them, but their tangent points settle up to
-//! 0.25 mm from OpenSim's (moment arms 0.6 mm apart), so the importer refuses such
-//! paths (`import::several_wraps`) and they are never reached from an imported model.
+//! One surface per path is exact (1e-10 m against OpenSim 4.6). Over several
+//! surfaces, with the refusal lifted locally, Rajagopal's and Lai-Uhlrich's
+//! gastrocnemii agree to 1.3e-5 m on lengths and 2.0e-4 m on moment arms (100
+//! postures, both legs). What is left is `spiral`'s slide: OpenSim's own
+//! tangent points (`tools/opensim_spiral_probe.py`: one cylinder, two points, a
+//! second wrap that the path never touches) lie 0.2 to 0.3 mm further along the
+//! axis than the published loop reproduced here puts them, beyond that loop's
+//! fixed point, so no tolerance or iteration count closes the gap; moving r1
+//! first and r2 only once r1 is within 0.1 degree matches OpenSim to 1e-16 when
+//! OpenSim leaves r2 where it was, not when it moves r2. Until OpenSim 4.6's
+//! own loop is found the importer refuses such paths (`import::several_wraps`),
+//! and these branches are never reached from an imported model.
 
 use crate::model::{Element, Model, PathWrap, WrapCylinder};
 use nalgebra::{Isometry3, Point3, Rotation3, Unit, Vector3};

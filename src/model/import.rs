@@ -523,15 +523,16 @@ fn convert_spatial(osim: &OsimModel, j: &OsimJoint, couplers: &[&Coupler], leg_c
     Ok(spec)
 }
 
-/// Why a path over several wrap surfaces is refused: OpenSim 4.6 iterates over them
-/// (sliding tangent points to within 0.1 degree of tangency, lengths from positions it
-/// cached in an earlier pass), and legforce's reproduction of that agrees on lengths
-/// (13 µm) but not on moment arms (up to 0.6 mm on the gastrocnemii of Rajagopal 2016).
+/// Why a path over several wrap surfaces is refused: with more than one wrap OpenSim
+/// 4.6 slides each cylinder's tangent points to within 0.1 degree of tangency, and its
+/// slid points lie 0.2 to 0.3 mm along the axis from where legforce's reproduction of
+/// the published loop puts them (see `geometry::wrap`): lengths agree to 1.3e-5 m,
+/// moment arms only to 2.0e-4 m on the gastrocnemii of Rajagopal 2016 and Lai-Uhlrich 2022.
 fn several_wraps(wraps: &[PathWrapSpec]) -> Option<String> {
     (wraps.len() > 1).then(|| {
         let names: Vec<&str> = wraps.iter().map(|w| w.wrap_object.as_str()).collect();
         format!(
-            "its path wraps over {} surfaces ({}); legforce reproduces OpenSim's wrapping over one surface (to 1e-10 m), not yet its iteration over several (moment arms up to 0.6 mm off)",
+            "its path wraps over {} surfaces ({}); legforce reproduces OpenSim's wrapping over one surface (to 1e-10 m), not yet its tangent-point slide over several (moment arms up to 0.2 mm off)",
             names.len(),
             names.join(", ")
         )
