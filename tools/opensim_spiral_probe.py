@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Where OpenSim 4.6 puts a WrapCylinder's tangent points when the path has more
-than one wrap surface (the open question behind `import::several_wraps`).
+than one wrap surface (how `wrap::spiral`'s slide was pinned down).
 
 A synthetic model: one body welded to ground, a WrapCylinder at the body origin
 (radius 0.055 m, length 0.1 m, quadrant -y, as Rajagopal's GasLat_at_shank_r),
@@ -14,8 +14,10 @@ reproduce; x and y do not change in the slide.
 The default ends are Rajagopal 2016's gaslat_r at posture 0 of
 tests/fixtures/opensim_legs_rajagopal2016.json (right leg), in the shank
 cylinder's frame; there OpenSim gives z = -0.0212758861 / -0.0171335023 alone
-and -0.0201411943 / -0.0158958729 with the second wrap, legforce's
-reproduction of the published loop -0.0203627227 / -0.0161634738.
+and -0.0201411943 / -0.0158958729 with the second wrap; the older form of
+the loop (an acos angle, both helix points taken before either tangent point
+moved) gives -0.0203627227 / -0.0161634738, legforce's `wrap::spiral` gives
+OpenSim's.
 
 Run with the OpenSim venv:
     python tools/opensim_spiral_probe.py [x1 y1 z1 x2 y2 z2]

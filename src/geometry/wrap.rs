@@ -14,21 +14,17 @@
 //! point). The tangent points then ride on the cylinder's body, as OpenSim's
 //! PathWrapPoints do, which is how its MomentArmSolver applies the tension.
 //!
-//! One surface per path is exact (1e-10 m against OpenSim 4.6). Over several
-//! surfaces, with the refusal lifted locally, Rajagopal's and Lai-Uhlrich's
-//! gastrocnemii agree to 1.3e-5 m on lengths and 2.0e-4 m on moment arms (100
-//! postures, both legs). What is left is `spiral`'s slide: OpenSim's own
-//! tangent points (`tools/opensim_spiral_probe.py`: one cylinder, two points, a
-//! second wrap that the path never touches) lie 0.2 to 0.3 mm further along the
-//! axis than the published loop reproduced here puts them, beyond that loop's
-//! fixed point, so no tolerance or iteration count closes the gap; moving r1
-//! first and r2 only once r1 is within 0.1 degree matches OpenSim to 1e-16 when
-//! OpenSim leaves r2 where it was, not when it moves r2. Until OpenSim 4.6's
-//! own loop is found the importer refuses such paths (`import::several_wraps`),
-//! and these branches are never reached from an imported model.
+//! With several wraps OpenSim 4.6 takes the helix point of the slide by turning
+//! the current r1 about the axis, so r2 is checked against a point from r1 as
+//! already slid in the same round; its lengths use the tangent points' ground
+//! positions cached in the first pass, and its moment arms apply the tension
+//! where the tangent points now are, along those cached directions (see
+//! `muscles::element_length`). Both one surface and two (Rajagopal's and
+//! Lai-Uhlrich's gastrocnemii) are exact against OpenSim 4.6: 5e-11 m on lengths,
+//! 5e-12 m on moment arms at 100 postures, both legs (`tests/opensim_legs.rs`).
 
 use crate::model::{Element, Model, PathWrap, WrapCylinder};
-use nalgebra::{Isometry3, Point3, Rotation3, Unit, Vector3};
+use nalgebra::{Isometry3, Point3, Rotation3, Vector3};
 
 use super::muscles::CurrentPoint;
 
@@ -238,35 +234,43 @@ fn wrap_line(c: &WrapCylinder, p1: &Vector3<f64>, p2: &Vector3<f64>, single: boo
 /// WrapCylinder::_make_spiral_path: the helix length from r1 to r2, sliding them
 /// towards tangency first unless the path has a single wrap.
 fn spiral(radius: f64, p1: &Vector3<f64>, p2: &Vector3<f64>, long_wrap: bool, single: bool, r1: &mut Vector3<f64>, r2: &mut Vector3<f64>) -> f64 {
+    if single {
+        let r1a = closest_on_line(r1, &P0, &DN);
+        let r2a = closest_on_line(r2, &P0, &DN);
+        let mut theta = angle_between(&((*r1 - r1a) / radius), &((*r2 - r2a) / radius));
+        if long_wrap {
+            theta = 2.0 * std::f64::consts::PI - theta;
+        }
+        let x = radius * theta;
+        return (x * x + (r2a - r1a).norm_squared()).sqrt();
+    }
     let sense = if long_wrap { -1.0 } else { 1.0 };
     let mut iterations = 0;
     loop {
         let r1a = closest_on_line(r1, &P0, &DN);
         let r2a = closest_on_line(r2, &P0, &DN);
-        let axial = r2a - r1a;
-        let uu = (*r1 - r1a) / radius;
-        let vv = (*r2 - r2a) / radius;
-        let mut theta = angle_between(&uu, &vv);
+        let axial = (r2a - r1a).dot(&DN);
+        let (uu, vv) = (*r1 - r1a, *r2 - r2a);
+        // OpenSim 4.6 takes the angle signed about the axis (atan2), not from acos.
+        let mut theta = uu.cross(&vv).dot(&DN).atan2(uu.dot(&vv));
         if long_wrap {
             theta = 2.0 * std::f64::consts::PI - theta;
         }
         let x = radius * theta;
-        let length = (x * x + axial.norm_squared()).sqrt();
-        if single {
-            return length;
-        }
+        let length = (x * x + axial * axial).sqrt();
         let segments = ((length / 0.002) as i64).max(1);
         if segments < 2 || iterations >= MAX_ITERATIONS {
             return length;
         }
-        let ax = normalize_or_zero(&uu.cross(&vv)).0;
-        let point = |t: f64| {
-            let rot = Rotation3::from_axis_angle(&Unit::new_unchecked(ax), sense * t * theta);
-            r1a + rot * uu * radius + axial * t
-        };
+        // OpenSim 4.6 turns the current r1 about the axis to get a point of the helix,
+        // so the point r2 is checked against comes from r1 as already slid this
+        // round, with the angle and axial distance from before the slide.
+        let point = |r1: &Vector3<f64>, t: f64| Rotation3::from_axis_angle(&Vector3::z_axis(), sense * t * theta) * r1 + DN * (t * axial);
         let t = 1.0 / segments as f64;
-        let moved1 = adjust_tangent_point(p1, r1, &point(t));
-        let moved2 = adjust_tangent_point(p2, r2, &point(1.0 - t));
+        let w1 = point(r1, t);
+        let moved1 = adjust_tangent_point(p1, r1, &w1);
+        let w2 = point(r1, 1.0 - t);
+        let moved2 = adjust_tangent_point(p2, r2, &w2);
         if !(moved1 || moved2) {
             return length;
         }
@@ -299,8 +303,9 @@ pub fn apply(model: &Model, frames: &[Isometry3<f64>], e: &Element, path: &mut V
     let mut last_length = f64::INFINITY;
     // OpenSim caches a tangent point's ground position the first time it is asked
     // for in a state (Point::getLocationInGround) and does not refresh it when a later
-    // pass moves the point: its lengths (and moment arms) use the first position
-    // while its wrapping uses the moved one. Matching OpenSim means doing the same.
+    // pass moves the point: its lengths and the directions of its tension use the
+    // first position while its wrapping (and where the tension acts) uses the moved
+    // one. Matching OpenSim means doing the same.
     let mut ground: Vec<Option<(Point3<f64>, Point3<f64>)>> = vec![None; n];
     for pass in 0..passes {
         for i in 0..n {
