@@ -143,6 +143,12 @@ fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture
         if l == 0.0 {
             continue;
         }
+        let cached = pa.fresh != pa.world || pb.fresh != pb.world;
+        // OpenSim applies no tension to a segment whose ends share a body; with a
+        // cached tangent point such a segment would otherwise do work.
+        if cached && pa.body == pb.body {
+            continue;
+        }
         let u = seg / l;
         let (a, b) = (pa.body.0 as usize, pb.body.0 as usize);
         let (ma, mb) = (model.coordinate_mask[a], model.coordinate_mask[b]);
@@ -151,7 +157,7 @@ fn element_length(model: &Model, ws: &mut Workspace, e: &Element, q: &LegPosture
             // Not with a cached tangent point: its segment's direction is not that of
             // the points the tension is applied at, so a rigid motion of both ends does
             // work (OpenSim's small hip moment arms of the gastrocnemii).
-            if ma & mb & (1 << k) == 0 || ws.rates[a][k] != ws.rates[b][k] || pa.fresh != pa.world || pb.fresh != pb.world {
+            if ma & mb & (1 << k) == 0 || ws.rates[a][k] != ws.rates[b][k] || cached {
                 rel += ws.point_rates[i][k] - ws.point_rates[i - 1][k];
             }
             dl[k] += u.dot(&rel);
