@@ -77,40 +77,41 @@ fn worst_errors(model: &Model, fixture: &str) -> (f64, f64, usize) {
     (el, er, n)
 }
 
-/// Every muscle the generic map imports, wrap cylinders included, both legs,
-/// 100 postures: exact to the fixtures' ten digits (measured 5.0e-11 m on lengths,
-/// 5.0e-12 m on moment arms, both models). The gastrocnemii (two wrap surfaces
-/// each) are left out, and the import says so.
+/// Every muscle of both legs, wrap cylinders included, 100 postures: exact to the
+/// fixtures' ten digits (measured 5.0e-11 m on lengths, 5.0e-12 m on moment arms,
+/// both models), the gastrocnemii over their two cylinders (shank and condyles) as
+/// well as the muscles over one or none.
 #[test]
 fn every_imported_muscle_matches_opensim() {
     for (file, fixture) in [("Rajagopal2016.osim", "opensim_legs_rajagopal2016.json"), ("LaiUhlrich2022.osim", "opensim_legs_laiuhlrich2022.json")] {
         let Some(osim) = shared_model(file) else { return };
         let model = load(&osim, &generic_map());
-        assert_eq!(model.muscle_names.len(), 38, "{file}: 40 muscles per leg less the two gastrocnemii");
-        assert!(model.muscles.iter().any(|m| m.elements.iter().any(|e| !e.wraps.is_empty())));
+        assert_eq!(model.muscle_names.len(), 40, "{file}: the 40 muscles of each leg");
+        for m in ["gasmed", "gaslat"] {
+            assert!(model.muscles.iter().filter(|x| x.name == m).all(|x| x.elements[0].wraps.len() == 2), "{file}: {m} wraps over two cylinders");
+        }
         let (el, er, n) = worst_errors(&model, fixture);
         println!("{file}: {} muscles, {n} muscle-postures: worst length error {el:.3e} m, worst moment-arm error {er:.3e} m", model.muscle_names.len());
         assert!(el < 1e-9 && er < 1e-9, "{file}: length {el:e} m, moment arm {er:e} m");
     }
 }
 
-/// A path over two wrap surfaces is refused by name (OpenSim's iteration over
-/// several is not reproduced to 0.1 mm); a generic map leaves it out and says why.
+/// A path over two wrap surfaces imports under an explicit map as well: a muscle
+/// mapped to gasmed alone matches OpenSim's gasmed, both legs, 100 postures each.
 #[test]
-fn paths_over_several_wrap_surfaces_are_left_out_or_refused_by_name() {
+fn paths_over_two_wrap_surfaces_import_by_an_explicit_map() {
     let Some(osim) = shared_model("Rajagopal2016.osim") else { return };
     let model = OsimModel::from_file(&osim).unwrap();
-    let source = || Source { osim_model: "test".into(), osim_sha256: String::new(), map_sha256: String::new(), generator: "test".into() };
-    let imported = import(&model, &generic_map(), source()).unwrap();
-    for m in ["gasmed", "gaslat"] {
-        assert!(imported.notes.iter().any(|n| n.starts_with(&format!("muscle {m} left out: its path wraps over 2 surfaces"))), "{:?}", imported.notes);
-        assert!(imported.notice.contains(&format!("muscle {m} left out")));
-    }
-    let mut map: MuscleMap = serde_json::from_str(&std::fs::read_to_string(root().join("musculoskeletal/maps/generic_legs.json")).unwrap()).unwrap();
+    let source = Source { osim_model: "test".into(), osim_sha256: String::new(), map_sha256: String::new(), generator: "test".into() };
+    let imported = import(&model, &generic_map(), source).unwrap();
+    assert!(!imported.notes.iter().any(|n| n.contains("gasmed") || n.contains("gaslat")), "{:?}", imported.notes);
+    let mut map = generic_map();
     map.all_muscles = false;
-    map.muscles = serde_json::from_value(serde_json::json!([{ "name": "gastrocnemius", "strength_N": 1000.0, "pcsa_cm2": 10.0, "pennation_deg": 10.0, "group": null, "elements": [{ "osim": "gasmed" }] }])).unwrap();
-    let e = import(&model, &map, source()).err().unwrap().to_string();
-    assert!(e.contains("muscle gasmed_r: its path wraps over 2 surfaces (GasMed_at_shank_r, Gastroc_at_condyles_r)"), "{e}");
+    map.muscles = serde_json::from_value(serde_json::json!([{ "name": "gasmed", "strength_N": 1000.0, "pcsa_cm2": 10.0, "pennation_deg": 10.0, "group": null, "elements": [{ "osim": "gasmed" }] }])).unwrap();
+    let gasmed = load(&osim, &map);
+    assert_eq!(gasmed.muscle_names, ["gasmed"]);
+    let (el, er, n) = worst_errors(&gasmed, "opensim_legs_rajagopal2016.json");
+    assert!(n == 200 && el < 1e-9 && er < 1e-9, "{n} muscle-postures: length {el:e} m, moment arm {er:e} m");
 }
 
 /// `import-osim` with the generic map, then `moment-arms` and a generic load case
@@ -124,14 +125,14 @@ fn moment_arms_and_a_generic_load_case_run_on_an_imported_rajagopal_model() {
     let map = root().join("musculoskeletal/maps/generic_legs.json");
     let (code, stdout, err) = cli_common::outcome_code(&cli_common::command().args(["import-osim", "--osim"]).arg(&osim).arg("--map").arg(&map).arg("--out").arg(&out).output().unwrap());
     assert_eq!(code, 0, "{err}");
-    assert!(stdout.contains("76 muscles (38 per leg)") && stdout.contains("muscle gasmed left out"), "{stdout}");
+    assert!(stdout.contains("80 muscles (40 per leg)") && !stdout.contains("left out"), "{stdout}");
     let model = out.to_str().unwrap();
     // Rajagopal's knee_angle is positive in flexion (0 to 120 degrees).
     let posture = r#"{"hip_flexion":60,"hip_adduction":-5,"hip_rotation":0,"knee_angle":70,"ankle_angle":20,"subtalar_angle":0}"#;
     let (code, stdout, err) = cli_common::outcome_code(&cli_common::with_stdin(&["moment-arms", "--input", "-", "--model", model], &format!(r#"{{"side":"right","postures":[{posture}]}}"#)));
     assert_eq!(code, 0, "{err}");
     let v: Value = serde_json::from_str(&stdout).unwrap();
-    assert_eq!(v["muscles"].as_array().unwrap().len(), 38);
+    assert_eq!(v["muscles"].as_array().unwrap().len(), 40);
     let r = &v["results"][0]["moment_arm_m"];
     // Knee flexion positive: the vasti (over the patella the coupler drives) extend it, the hamstrings flex it.
     assert!(r["vaslat"]["knee_angle"].as_f64().unwrap() < -0.02, "{}", r["vaslat"]);
@@ -144,7 +145,7 @@ fn moment_arms_and_a_generic_load_case_run_on_an_imported_rajagopal_model() {
     assert_eq!(code, 0, "{err}");
     let v: Value = serde_json::from_str(&stdout).unwrap();
     let muscles = v["muscles"].as_array().unwrap();
-    assert_eq!(muscles.len(), 38);
+    assert_eq!(muscles.len(), 40);
     assert!(v["within_strength"].as_bool().unwrap() && muscles.iter().any(|m| m["force_N"].as_f64().unwrap() > 10.0));
     let task = r#"{"task":"one_foot_braking","posture":{"convention":"seed","hip_flexion":121.5,"hip_abduction":94.6,"knee":144.3,"ankle":88.7},"pedal":{"force_x_N":603.1,"force_y_N":347.6,"torque_z_Nm":33.6}}"#;
     let (code, stdout, err) = cli_common::outcome_code(&cli_common::with_stdin(&["predict", "--input", "-", "--model", model], task));

@@ -523,22 +523,6 @@ fn convert_spatial(osim: &OsimModel, j: &OsimJoint, couplers: &[&Coupler], leg_c
     Ok(spec)
 }
 
-/// Why a path over several wrap surfaces is refused: with more than one wrap OpenSim
-/// 4.6 slides each cylinder's tangent points to within 0.1 degree of tangency, and its
-/// slid points lie 0.2 to 0.3 mm along the axis from where legforce's reproduction of
-/// the published loop puts them (see `geometry::wrap`): lengths agree to 1.3e-5 m,
-/// moment arms only to 2.0e-4 m on the gastrocnemii of Rajagopal 2016 and Lai-Uhlrich 2022.
-fn several_wraps(wraps: &[PathWrapSpec]) -> Option<String> {
-    (wraps.len() > 1).then(|| {
-        let names: Vec<&str> = wraps.iter().map(|w| w.wrap_object.as_str()).collect();
-        format!(
-            "its path wraps over {} surfaces ({}); legforce reproduces OpenSim's wrapping over one surface (to 1e-10 m), not yet its tangent-point slide over several (moment arms up to 0.2 mm off)",
-            names.len(),
-            names.join(", ")
-        )
-    })
-}
-
 /// A generic map's muscles: every muscle of the right leg that the left has too
 /// and whose path lies on the root and leg bodies, under its own name.
 fn generic_muscles(osim: &OsimModel, map: &MuscleMap, notes: &mut Vec<String>) -> Result<Vec<MapMuscle>, ImportError> {
@@ -558,17 +542,6 @@ fn generic_muscles(osim: &OsimModel, map: &MuscleMap, notes: &mut Vec<String>) -
         };
         if !on_leg(right, r) || !on_leg(left, l) {
             notes.push(format!("muscle {base} left out: its path leaves the root and leg bodies"));
-            continue;
-        }
-        let active = |m: &super::osim::OsimMuscle| -> Vec<PathWrapSpec> {
-            m.wraps
-                .iter()
-                .filter(|w| osim.wrap_object(&w.wrap_object).is_none_or(|o| o.active))
-                .map(|w| PathWrapSpec { wrap_object: w.wrap_object.clone(), range: [w.range.0, w.range.1] })
-                .collect()
-        };
-        if let Some(why) = several_wraps(&active(right)).or_else(|| several_wraps(&active(left))) {
-            notes.push(format!("muscle {base} left out: {why}"));
             continue;
         }
         let strength_n = right.max_isometric_force_n;
@@ -644,9 +617,6 @@ fn convert_muscle(osim: &OsimModel, map: &MuscleMap, m: &MapMuscle, side: Side) 
             if o.active {
                 wraps.push(PathWrapSpec { wrap_object: o.name.clone(), range: [w.range.0, w.range.1] });
             }
-        }
-        if let Some(why) = several_wraps(&wraps) {
-            return Err(unsupported(format!("muscle {name}"), why));
         }
         elements.push(ElementSpec { osim: name, share, optimal_fiber_length_m: om.optimal_fiber_length_m, tendon_slack_length_m: om.tendon_slack_length_m, path, wraps });
     }
