@@ -21,9 +21,9 @@ Two parts, all plain OpenSim API output:
    rotations and translations and the patella's coupler become those
    functions. For each variant, muscle lengths (Muscle.getLength) and moment
    arms (Muscle.computeMomentArm) of every muscle of each leg at 12 postures
-   drawn through the coordinate ranges, as tools/opensim_reference_legs.py does
-   (subtalar unlocked, the coupled patella coordinate set from its coupler,
-   every other coordinate 0).
+   drawn through the coordinate ranges by tools/opensim_reference_legs.py's own
+   sampler (subtalar unlocked, the coupled patella coordinate set from its
+   coupler, every other coordinate 0).
 
 The Rust test makes the same renaming of ../shared's file, imports it with the
 generic map and compares.
@@ -43,25 +43,20 @@ import tempfile
 import numpy as np
 import opensim as osim
 
+# The same sampling, coordinates and coupler handling as the legs' reference.
+from opensim_reference_legs import COORDINATES, leg_geometry
+
 GENERATOR = "tools/opensim_reference_functions.py"
 SEED = 4242
 N_POSTURES = 12
-COORDINATES = ["hip_flexion", "hip_adduction", "hip_rotation", "knee_angle", "ankle_angle", "subtalar_angle"]
-SIDES = {"right": "_r", "left": "_l"}
-UNLOCK = ["subtalar_angle"]
 # gait2392's knee_angle_r -> knee x translation knots, as the .osim prints them.
 KNEE_X = [-2.0944, -1.74533, -1.39626, -1.0472, -0.698132, -0.349066, -0.174533, 0.197344, 0.337395, 0.490178, 1.52146, 2.0944]
 KNEE_Y = [-0.0032, 0.00179, 0.00411, 0.0041, 0.00212, -0.001, -0.0031, -0.005227, -0.005435, -0.005574, -0.005435, -0.00525]
 
 
 def g(x):
-    """Fourteen significant digits for the functions, ten for the model (as opensim_reference_legs.py)."""
+    """Fourteen significant digits for the functions (the models' geometry has ten, as opensim_reference_legs.py writes it)."""
     v = float("%.14g" % x)
-    return 0 if v == 0 else v
-
-
-def g10(x):
-    v = float("%.10g" % x)
     return 0 if v == 0 else v
 
 
@@ -101,37 +96,7 @@ def model_case(text, kind, rng):
         with open(path, "w") as f:
             f.write(renamed(text, kind))
         model = osim.Model(path)
-    cs = model.getCoordinateSet()
-    for sfx in SIDES.values():
-        for c in UNLOCK:
-            cs.get(c + sfx).setDefaultLocked(False)
-    state = model.initSystem()
-    couplers = []
-    for i in range(model.getConstraintSet().getSize()):
-        c = osim.CoordinateCouplerConstraint.safeDownCast(model.getConstraintSet().get(i))
-        if c is not None:
-            couplers.append((c.getIndependentCoordinateNames().get(0), c.getDependentCoordinateName(), c.getFunction()))
-    muscles = model.getMuscles()
-    sides = {}
-    for side, sfx in SIDES.items():
-        names = [muscles.get(i).getName() for i in range(muscles.getSize()) if muscles.get(i).getName().endswith(sfx)]
-        ranges = [(cs.get(c + sfx).getRangeMin(), cs.get(c + sfx).getRangeMax()) for c in COORDINATES]
-        postures, lengths, arms = [], [], []
-        for _ in range(N_POSTURES):
-            q = [float(rng.uniform(lo, hi)) for lo, hi in ranges]
-            for i in range(cs.getSize()):
-                cs.get(i).setValue(state, 0.0, False)
-            for c, v in zip(COORDINATES, q):
-                cs.get(c + sfx).setValue(state, v, False)
-            for ind, dep, f in couplers:
-                if ind.endswith(sfx):
-                    cs.get(dep).setValue(state, f.calcValue(osim.Vector(1, cs.get(ind).getValue(state))), False)
-            model.realizePosition(state)
-            postures.append(q)
-            lengths.append([g10(muscles.get(m).getLength(state)) for m in names])
-            arms.append([[g10(muscles.get(m).computeMomentArm(state, cs.get(c + sfx))) for c in COORDINATES] for m in names])
-        sides[side] = {"muscles": names, "postures_rad": postures, "lengths_m": lengths, "moment_arms_m": arms}
-    return {"renamed_to": kind, "sides": sides}
+    return {"renamed_to": kind, "sides": leg_geometry(model, N_POSTURES, rng)}
 
 
 def main():

@@ -47,14 +47,8 @@ def g(x):
     return 0 if v == 0 else v
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--model", required=True)
-    ap.add_argument("--out", required=True)
-    args = ap.parse_args()
-    with open(args.model, "rb") as f:
-        sha = hashlib.sha256(f.read()).hexdigest()
-    model = osim.Model(args.model)
+def prepare(model):
+    """Unlock UNLOCK, initialize, and find the CoordinateCouplerConstraints (independent, dependent, function)."""
     cs = model.getCoordinateSet()
     for sfx in SIDES.values():
         for c in UNLOCK:
@@ -66,23 +60,20 @@ def main():
         if c is not None:
             ind = c.getIndependentCoordinateNames()
             couplers.append((ind.get(0), c.getDependentCoordinateName(), c.getFunction()))
+    return state, couplers
+
+
+def leg_geometry(model, n_postures, rng):
+    """Per side: every muscle of the leg, n_postures drawn through the coordinate ranges, lengths and moment arms."""
+    state, couplers = prepare(model)
+    cs = model.getCoordinateSet()
     muscles = model.getMuscles()
-    out = {
-        "generator": GENERATOR,
-        "opensim_version": osim.__version__,
-        "model": args.model.split("/")[-1],
-        "model_sha256": sha,
-        "seed": SEED,
-        "coordinates": COORDINATES,
-        "unlocked": UNLOCK,
-        "sides": {},
-    }
-    rng = np.random.Generator(np.random.PCG64(SEED))
+    sides = {}
     for side, sfx in SIDES.items():
         names = [muscles.get(i).getName() for i in range(muscles.getSize()) if muscles.get(i).getName().endswith(sfx)]
         ranges = [(cs.get(c + sfx).getRangeMin(), cs.get(c + sfx).getRangeMax()) for c in COORDINATES]
         postures, lengths, arms = [], [], []
-        for _ in range(N_POSTURES):
+        for _ in range(n_postures):
             q = [float(rng.uniform(lo, hi)) for lo, hi in ranges]
             for i in range(cs.getSize()):
                 cs.get(i).setValue(state, 0.0, False)
@@ -96,7 +87,28 @@ def main():
             postures.append(q)
             lengths.append([g(muscles.get(m).getLength(state)) for m in names])
             arms.append([[g(muscles.get(m).computeMomentArm(state, cs.get(c + sfx))) for c in COORDINATES] for m in names])
-        out["sides"][side] = {"muscles": names, "ranges_rad": ranges, "postures_rad": postures, "lengths_m": lengths, "moment_arms_m": arms}
+        sides[side] = {"muscles": names, "ranges_rad": ranges, "postures_rad": postures, "lengths_m": lengths, "moment_arms_m": arms}
+    return sides
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--model", required=True)
+    ap.add_argument("--out", required=True)
+    args = ap.parse_args()
+    with open(args.model, "rb") as f:
+        sha = hashlib.sha256(f.read()).hexdigest()
+    model = osim.Model(args.model)
+    out = {
+        "generator": GENERATOR,
+        "opensim_version": osim.__version__,
+        "model": args.model.split("/")[-1],
+        "model_sha256": sha,
+        "seed": SEED,
+        "coordinates": COORDINATES,
+        "unlocked": UNLOCK,
+        "sides": leg_geometry(model, N_POSTURES, np.random.Generator(np.random.PCG64(SEED))),
+    }
     with open(args.out, "w") as f:
         json.dump(out, f, separators=(",", ":"))
         f.write("\n")
