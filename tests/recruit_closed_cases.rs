@@ -280,8 +280,9 @@ fn iteration_cap_is_respected() {
     assert!(r.activations.iter().all(|a| a.is_finite()));
 }
 
-/// Every muscle capped at zero against a nonzero demand: the interior point
-/// cannot certify this degenerate set, the minimum-shortfall LP does.
+/// Every muscle capped at zero against a nonzero demand: infeasible under every
+/// criterion (Clarabel now certifies this degenerate set itself, PrimalInfeasible in 5
+/// iterations; the minimum-shortfall LP that once had to decide it is checked below).
 #[test]
 fn all_muscles_capped_at_zero_is_infeasible_under_every_criterion() {
     use legforce::recruit::{solve, Criterion, RecruitSettings, RecruitStatus, RecruitmentProblem};
@@ -295,4 +296,31 @@ fn all_muscles_capped_at_zero_is_infeasible_under_every_criterion() {
         assert!(matches!(r.status, RecruitStatus::Infeasible { .. }), "{crit:?}: {:?}", r.status);
         assert!(r.activations.iter().all(|a| a.is_finite()));
     }
+}
+
+/// A level LP cut off by its iteration cap decides nothing; the minimum-shortfall LP
+/// (`elastic-feasibility`) then does. With every muscle capped at 0.01 the two dofs can
+/// reach only 0.34 and 0.14 N m of their 10 and 5 N m, so both are short and named;
+/// with caps of 1 the problem is feasible, nothing is short, and the status stays the
+/// cap's. The caps of 5 and 4 iterations are where Clarabel (deterministic on these
+/// problems) has stopped stage 1 but already solved the always-feasible elastic LP.
+#[test]
+fn a_stalled_level_lp_is_decided_by_the_minimum_shortfall_lp() {
+    use legforce::recruit::{solve, RecruitSettings, RecruitStatus, RecruitmentProblem};
+    use nalgebra::{DMatrix, DVector};
+    let problem = |cap: f64| {
+        RecruitmentProblem::new(DMatrix::from_row_slice(2, 3, &[0.05, 0.03, -0.02, 0.0, 0.04, 0.01]), DVector::from_vec(vec![10.0, 5.0]), DVector::from_vec(vec![500.0, 300.0, 200.0]))
+            .with_bounds(None, Some(DVector::from_element(3, cap)))
+    };
+    let stalled = |max_iter| RecruitSettings { max_iter, lp_fast_path: false, ..RecruitSettings::default() };
+    let r = solve(&problem(0.01), &stalled(5)).unwrap();
+    let stages: Vec<(&str, &str)> = r.stages.iter().map(|s| (s.name.as_str(), s.status.as_str())).collect();
+    assert_eq!(stages[0], ("minmax-lp", "MaxIterations"), "{stages:?}");
+    assert_eq!(stages[1].0, "elastic-feasibility", "{stages:?}");
+    assert_eq!(r.status, RecruitStatus::Infeasible { reason: "no activations within the bounds meet the demand at dofs 'dof_0', 'dof_1' (shown by a minimum-shortfall LP)".into() });
+    let r = solve(&problem(1.0), &stalled(4)).unwrap();
+    let stages: Vec<(&str, &str)> = r.stages.iter().map(|s| (s.name.as_str(), s.status.as_str())).collect();
+    assert_eq!(stages.iter().map(|s| s.0).collect::<Vec<_>>(), ["minmax-lp", "elastic-feasibility"], "{stages:?}");
+    assert!(stages[1].1.ends_with("Solved"), "the elastic LP must have solved for the check to mean anything: {stages:?}");
+    assert_eq!(r.status, RecruitStatus::MaxIterations);
 }
