@@ -160,6 +160,7 @@ fn friction_stays_in_its_cone_and_can_only_lower_the_level() {
     let settings = RecruitSettings::default();
     let mu = 0.5;
     let mut used = 0;
+    let mut worst_norm = f64::NEG_INFINITY;
     for (k, p) in problems(mu).into_iter().enumerate() {
         let r = solve(&p, &settings).unwrap();
         assert_eq!(r.status, RecruitStatus::Solved, "problem {k}: {}", r.status);
@@ -174,6 +175,15 @@ fn friction_stays_in_its_cone_and_can_only_lower_the_level() {
         if r.max_activation < b0 * (1.0 - 1e-4) {
             used += 1;
         }
+        // The min-norm stage under the level: no other answer with friction has a smaller
+        // norm than the default solve's (Clarabel's second-order cone, dual path off).
+        let rc = solve(&p, &RecruitSettings { dual_fast_path: false, ..RecruitSettings::default() }).unwrap();
+        let (na, nc) = (r.activations.norm(), rc.activations.norm());
+        worst_norm = worst_norm.max((na - nc) / nc);
     }
+    println!("friction used in {used}; min-norm stage: worst (|a| - |a_clarabel|) / |a_clarabel| = {worst_norm:.3e}");
     assert!(used > 0, "friction never mattered in the sample");
+    // Measured 0 (both go through Clarabel: the dual path declines friction); a dual path
+    // that took the cone as frictionless was 6.6e-2 above.
+    assert!(worst_norm <= 1e-6, "the min-norm stage ignored friction somewhere: {worst_norm:.3e}");
 }
