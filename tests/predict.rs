@@ -231,7 +231,7 @@ fn bad_input_names_the_field() {
 #[test]
 fn polynomial_3_far_beyond_strength_solves_and_scales_exactly() {
     let model = Model::embedded();
-    let req = |scale: f64| {
+    let req_seat = |scale: f64, seat: &str| {
         json!({
             "subject": {"mass_kg": 74.4, "stature_cm": 178.4, "hip_to_hip_cm": 16.7, "femur_cm": 42.8, "leg_cm": 41.2},
             "task": "one_foot_braking",
@@ -239,9 +239,10 @@ fn polynomial_3_far_beyond_strength_solves_and_scales_exactly() {
             "pedal": {"force_x_N": 4544.96 / scale, "force_y_N": 4482.93 / scale, "torque_z_Nm": 1728.83 / scale},
             "criterion": "polynomial", "power": 3, "gravity": false,
             // without the seat, the hip flexion moment is the muscles' alone and scales exactly
-            "seat": "none"
+            "seat": seat
         })
     };
+    let req = |scale: f64| req_seat(scale, "none");
     let big = predict_value(&model, &req(1.0)).unwrap();
     let stages: Vec<&str> = big["solver"]["stages"].as_array().unwrap().iter().map(|s| s["name"].as_str().unwrap()).collect();
     assert!(stages.contains(&"poly3-scale"), "the direct solve did not need the scaled retry here: {stages:?}");
@@ -262,5 +263,15 @@ fn polynomial_3_far_beyond_strength_solves_and_scales_exactly() {
     for c in ["hip_flexion", "knee_angle", "ankle_angle", "subtalar_angle"] {
         let (mb, ms) = (big["joint_moments_Nm"]["right"][c].as_f64().unwrap(), small["joint_moments_Nm"]["right"][c].as_f64().unwrap());
         assert!((mb - k * ms).abs() <= 1e-6 * mb.abs().max(1.0), "{c}: {mb} vs {k} x {ms}");
+    }
+    // With the seat under the thigh, the scaled retry's seat force must be scaled back as
+    // well: muscles + supports + seat balance the load (the seat's share itself is nearly
+    // flat in the objective here, like the hip muscles', and is not compared with P / k).
+    let seated = req_seat(1.0, "thigh");
+    let big = predict_value(&model, &seated).unwrap();
+    assert!(big["solver"]["stages"].as_array().unwrap().iter().any(|s| s["name"] == "poly3-scale"), "{}", big["solver"]["stages"]);
+    for (err, normal, _) in balance(&model, &legforce::input::from_value(seated).unwrap()) {
+        // Power cones without a polish: the interior point's 1e-8, inside the 1e-6 acceptance.
+        assert!(err <= 1e-6 && normal > 0.0, "equilibrium off by {err:e} of the applied moments (seat {normal} N)");
     }
 }

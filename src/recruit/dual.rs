@@ -143,9 +143,10 @@ pub(crate) fn min_norm(sc: &Scaled, hi: &[f64], contact_guess: Option<&[f64]>) -
         }
         tried.push(pressed.clone());
         let (reduced, projection) = project_out(sc, &pressed);
+        // polish_with at p = 2 takes the held activations from their bounds and solves the
+        // free ones outright: the point it is given is never read, so any will do.
         let certify = |held: &[Held]| {
-            let seed: Vec<f64> = (0..sc.n).map(|i| if held[i] == Held::Upper { hi[i] } else { sc.lower[i] }).collect();
-            match polish_with(&reduced, hi, &seed, held, 2) {
+            match polish_with(&reduced, hi, &sc.lower, held, 2) {
                 Verdict::Optimal(a, lambda) => Some((a, lambda)),
                 _ => None,
             }
