@@ -300,7 +300,8 @@ fn all_muscles_capped_at_zero_is_infeasible_under_every_criterion() {
 
 /// A level LP cut off by its iteration cap decides nothing; the minimum-shortfall LP
 /// (`elastic-feasibility`) then does. With every muscle capped at 0.01 the two dofs can
-/// reach only 0.34 and 0.14 N m of their 10 and 5 N m, so both are short and named;
+/// reach only 0.34 and 0.14 N m of their 10 and 5 N m (or -0.04 N m of -10), so both are
+/// short and named;
 /// with caps of 1 the problem is feasible, nothing is short, and the status stays the
 /// cap's. The caps of 5 and 4 iterations are where Clarabel (deterministic on these
 /// problems) has stopped stage 1 but already solved the always-feasible elastic LP.
@@ -308,16 +309,23 @@ fn all_muscles_capped_at_zero_is_infeasible_under_every_criterion() {
 fn a_stalled_level_lp_is_decided_by_the_minimum_shortfall_lp() {
     use legforce::recruit::{solve, RecruitSettings, RecruitStatus, RecruitmentProblem};
     use nalgebra::{DMatrix, DVector};
-    let problem = |cap: f64| {
-        RecruitmentProblem::new(DMatrix::from_row_slice(2, 3, &[0.05, 0.03, -0.02, 0.0, 0.04, 0.01]), DVector::from_vec(vec![10.0, 5.0]), DVector::from_vec(vec![500.0, 300.0, 200.0]))
+    let problem_for = |cap: f64, demand: [f64; 2]| {
+        RecruitmentProblem::new(DMatrix::from_row_slice(2, 3, &[0.05, 0.03, -0.02, 0.0, 0.04, 0.01]), DVector::from_vec(demand.to_vec()), DVector::from_vec(vec![500.0, 300.0, 200.0]))
             .with_bounds(None, Some(DVector::from_element(3, cap)))
     };
+    let problem = |cap: f64| problem_for(cap, [10.0, 5.0]);
     let stalled = |max_iter| RecruitSettings { max_iter, lp_fast_path: false, ..RecruitSettings::default() };
     let r = solve(&problem(0.01), &stalled(5)).unwrap();
     let stages: Vec<(&str, &str)> = r.stages.iter().map(|s| (s.name.as_str(), s.status.as_str())).collect();
     assert_eq!(stages[0], ("minmax-lp", "MaxIterations"), "{stages:?}");
     assert_eq!(stages[1].0, "elastic-feasibility", "{stages:?}");
-    assert_eq!(r.status, RecruitStatus::Infeasible { reason: "no activations within the bounds meet the demand at dofs 'dof_0', 'dof_1' (shown by a minimum-shortfall LP)".into() });
+    let short_both = RecruitStatus::Infeasible { reason: "no activations within the bounds meet the demand at dofs 'dof_0', 'dof_1' (shown by a minimum-shortfall LP)".into() };
+    assert_eq!(r.status, short_both);
+    // dof_0 short the other way (-10 N m against a reach of -0.04): its slack is the
+    // negative one, and it is named all the same.
+    let r = solve(&problem_for(0.01, [-10.0, 5.0]), &stalled(5)).unwrap();
+    assert_eq!((r.stages[0].status.as_str(), r.stages[1].name.as_str()), ("MaxIterations", "elastic-feasibility"), "{:?}", r.stages);
+    assert_eq!(r.status, short_both);
     let r = solve(&problem(1.0), &stalled(4)).unwrap();
     let stages: Vec<(&str, &str)> = r.stages.iter().map(|s| (s.name.as_str(), s.status.as_str())).collect();
     assert_eq!(stages.iter().map(|s| s.0).collect::<Vec<_>>(), ["minmax-lp", "elastic-feasibility"], "{stages:?}");
