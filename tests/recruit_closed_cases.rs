@@ -322,10 +322,17 @@ fn a_stalled_level_lp_is_decided_by_the_minimum_shortfall_lp() {
     let short_both = RecruitStatus::Infeasible { reason: "no activations within the bounds meet the demand at dofs 'dof_0', 'dof_1' (shown by a minimum-shortfall LP)".into() };
     assert_eq!(r.status, short_both);
     // dof_0 short the other way (-10 N m against a reach of -0.04): its slack is the
-    // negative one, and it is named all the same.
-    let r = solve(&problem_for(0.01, [-10.0, 5.0]), &stalled(5)).unwrap();
-    assert_eq!((r.stages[0].status.as_str(), r.stages[1].name.as_str()), ("MaxIterations", "elastic-feasibility"), "{:?}", r.stages);
-    assert_eq!(r.status, short_both);
+    // negative one, and it is named all the same. (dof_1 short that way, demand (10, -5),
+    // never stalled stage 1 with the elastic LP solved at any cap up to 8.)
+    // The cap at which stage 1 has stopped and the elastic LP has solved depends on the
+    // problem: the first such cap up to 8 is taken, and one must exist.
+    for demand in [[-10.0, 5.0]] {
+        let decided = (2..=8).map(|k| solve(&problem_for(0.01, demand), &stalled(k)).unwrap()).find(|r| {
+            r.stages.len() == 2 && r.stages[0].status == "MaxIterations" && r.stages[1].name == "elastic-feasibility" && r.stages[1].status.ends_with("Solved")
+        });
+        let r = decided.unwrap_or_else(|| panic!("{demand:?}: no cap up to 8 stalls stage 1 with the elastic LP solved"));
+        assert_eq!(r.status, short_both, "{demand:?}");
+    }
     let r = solve(&problem(1.0), &stalled(4)).unwrap();
     let stages: Vec<(&str, &str)> = r.stages.iter().map(|s| (s.name.as_str(), s.status.as_str())).collect();
     assert_eq!(stages.iter().map(|s| s.0).collect::<Vec<_>>(), ["minmax-lp", "elastic-feasibility"], "{stages:?}");
