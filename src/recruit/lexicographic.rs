@@ -74,6 +74,21 @@ fn verify(sc: &Scaled, free: &[bool], beta: f64, gcaps: &[(Vec<usize>, f64)], bo
     at
 }
 
+/// A level at or below this (a fraction of the first level, at least the absolute
+/// tolerance) holds every remaining muscle in one last group.
+fn level_floor(first_level: f64, settings: &RecruitSettings) -> f64 {
+    settings.level_abs_tol.max(settings.lex_floor_rel * first_level)
+}
+
+/// Hold the muscles found at `beta` as the next group.
+fn hold(mut tight: Vec<usize>, beta: f64, held: &mut [bool], groups: &mut Vec<(Vec<usize>, f64)>) {
+    tight.sort_unstable();
+    for &i in &tight {
+        held[i] = true;
+    }
+    groups.push((tight, beta));
+}
+
 /// Multiplier of a level row above which the certified simplex's muscle is at the level
 /// in every optimal solution (the multipliers are O(1): they sum to 1).
 const TIGHT_DUAL: f64 = 1e-9;
@@ -86,11 +101,9 @@ const TIGHT_DUAL: f64 = 1e-9;
 fn simplex_level(sc: &Scaled, gcaps: &[(Vec<usize>, f64)], free: &[bool], first_level: Option<f64>, settings: &RecruitSettings, name: &str, stages: &mut Vec<StageInfo>) -> Option<(f64, Vec<f64>, Vec<f64>, Vec<usize>)> {
     let level = super::minmax::simplex_level(sc, &capped_upper(sc, gcaps), free, &format!("{name}-simplex"), settings, stages)?;
     let beta = level.beta;
-    // (as below: a level at or below this fraction of the first holds every remaining muscle)
-    let floor = settings.level_abs_tol.max(settings.lex_floor_rel * first_level.unwrap_or(beta));
     let free_muscles = (0..sc.n).filter(|&i| free[i]);
     let mut tight: Vec<usize>;
-    if beta <= floor {
+    if beta <= level_floor(first_level.unwrap_or(beta), settings) {
         tight = free_muscles.collect();
     } else {
         tight = free_muscles.clone().filter(|&i| level.level_duals[i] > TIGHT_DUAL).collect();
@@ -121,15 +134,11 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
         }
         let name = format!("lex-level-{}", stage + 1);
         let mut gcaps = capped(&groups, settings);
-        if let Some((beta, point, contacts, mut tight)) = simplex_level(sc, &gcaps, &free, levels.first().copied(), settings, &name, &mut stages) {
+        if let Some((beta, point, contacts, tight)) = simplex_level(sc, &gcaps, &free, levels.first().copied(), settings, &name, &mut stages) {
             last = Some(point);
             last_contacts = (sc.n_contact() > 0).then_some(contacts);
             levels.push(beta);
-            tight.sort_unstable();
-            for &i in &tight {
-                held[i] = true;
-            }
-            groups.push((tight, beta));
+            hold(tight, beta, &mut held, &mut groups);
             continue;
         }
         let (mut model, mut out, mut rows) = level_lp(sc, &sc.upper, &gcaps, &free, settings, &name);
@@ -175,7 +184,7 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
         last_contacts = model.contact_values(&out);
         levels.push(beta);
         let mut tight = Vec::new();
-        if beta <= settings.level_abs_tol.max(settings.lex_floor_rel * levels[0]) {
+        if beta <= level_floor(levels[0], settings) {
             tight = (0..n).filter(|&i| free[i]).collect();
         } else {
             let mut borderline = Vec::new();
@@ -202,14 +211,10 @@ pub(crate) fn solve(p: &RecruitmentProblem, sc: &Scaled, settings: &RecruitSetti
                 }
             }
         }
-        tight.sort_unstable();
-        for &i in &tight {
-            held[i] = true;
-        }
-        groups.push((tight, beta));
+        hold(tight, beta, &mut held, &mut groups);
     }
     let gcaps = capped(&groups, settings);
-    let level_groups: Vec<Vec<usize>> = groups.iter().map(|(m, _)| m.clone()).collect();
+    let level_groups: Vec<Vec<usize>> = groups.into_iter().map(|(m, _)| m).collect();
     // The groups' caps are upper bounds of their members, so the certified dual path takes
     // the stage as it takes min/max's; Clarabel when it declines.
     if let Some((a, y)) = super::minmax::dual_min_norm(sc, &capped_upper(sc, &gcaps), last_contacts.as_deref(), settings, &mut stages) {

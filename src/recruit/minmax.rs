@@ -213,10 +213,10 @@ pub(crate) enum StageOne {
 /// Stage 1, the min/max level LP over every muscle: the certified simplex first, Clarabel
 /// when it is off or declines.
 pub(crate) fn stage_one(sc: &Scaled, settings: &RecruitSettings, stages: &mut Vec<StageInfo>) -> StageOne {
-    if let Some(level) = simplex_level(sc, &sc.upper, &vec![true; sc.n], "minmax-simplex", settings, stages) {
+    let free = vec![true; sc.n];
+    if let Some(level) = simplex_level(sc, &sc.upper, &free, "minmax-simplex", settings, stages) {
         return StageOne::Solved { beta: level.beta, point: Some(level.activations), contacts: (sc.n_contact() > 0).then_some(level.contacts) };
     }
-    let free = vec![true; sc.n];
     let (model, lp, _) = level_lp(sc, &sc.upper, &[], &free, settings, "minmax-lp");
     stages.push(lp.info.clone());
     if lp.outcome() != Outcome::Solved {
