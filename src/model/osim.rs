@@ -479,15 +479,11 @@ fn parse_function(holder: Node, owner: &str) -> Result<Function, OsimError> {
         // OpenSim 4.6 registers NaturalCubicSpline as an alias of SimmSpline: it loads
         // as a SimmSpline, with SimmSpline's coefficients (measured in
         // tests/opensim_functions.rs).
-        "SimmSpline" | "NaturalCubicSpline" => {
+        kind @ ("SimmSpline" | "NaturalCubicSpline" | "PiecewiseLinearFunction") => {
             let x = numbers(required(f, "x", owner)?, owner)?;
             let y = numbers(required(f, "y", owner)?, owner)?;
-            SimmSpline::new(x, y).map(Function::SimmSpline).map_err(|e| invalid(owner, e))
-        }
-        "PiecewiseLinearFunction" => {
-            let x = numbers(required(f, "x", owner)?, owner)?;
-            let y = numbers(required(f, "y", owner)?, owner)?;
-            PiecewiseLinear::new(x, y).map(Function::PiecewiseLinear).map_err(|e| invalid(owner, e))
+            let function = if kind == "PiecewiseLinearFunction" { PiecewiseLinear::new(x, y).map(Function::PiecewiseLinear) } else { SimmSpline::new(x, y).map(Function::SimmSpline) };
+            function.map_err(|e| invalid(owner, e))
         }
         "PolynomialFunction" => {
             let coefficients = numbers(required(f, "coefficients", owner)?, owner)?;
